@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(botlab VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BOTLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BOTLAB_BUILD_TESTS "Build the tests and benchmarks" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(BotlabOptions)    # warnings, sanitizers: botlab_target_defaults()
+include(BotlabDependencies)
+include(BotlabLcmTypes)   # botlab_lcmtypes target (generated C++ and Python)
+include(BotlabTesting)    # botlab_add_test(), botlab_add_benchmark()
+
+set(BOTLAB_REPO_DIR ${PROJECT_SOURCE_DIR})
+set(BOTLAB_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared CACHE PATH "Shared benchmark data (../shared)")
+
+add_subdirectory(lcmtypes)
+add_subdirectory(src/common)
+add_subdirectory(firmware)
+add_subdirectory(src/slam)
+add_subdirectory(src/planning)
+add_subdirectory(src/motion)
+add_subdirectory(src/vision)
+add_subdirectory(sim)
+
+if(BOTLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

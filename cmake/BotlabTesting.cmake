@@ -1,0 +1,42 @@
+# botlab_add_test(NAME SOURCES... DEPS ... LABEL unit|integration [TIMEOUT s])
+# Tests live in tests/<area>/ beside the area they test. Label "unit" tests also run under the
+# sanitizer build in CI; "integration" tests may start processes and use LCM.
+include(GoogleTest)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+function(botlab_add_test name)
+  cmake_parse_arguments(ARG "" "LABEL;TIMEOUT" "SOURCES;DEPS" ${ARGN})
+  if(NOT ARG_LABEL)
+    message(FATAL_ERROR "botlab_add_test(${name}): LABEL unit or integration is required")
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    BOTLAB_REPO_DIR="${PROJECT_SOURCE_DIR}"
+    BOTLAB_SHARED_DIR="${BOTLAB_SHARED_DIR}"
+    BOTLAB_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
+  botlab_target_defaults(${name})
+  gtest_discover_tests(${name}
+    PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT}
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# botlab_add_benchmark(NAME SOURCES... DEPS ...): a Google Benchmark executable under label "bench".
+function(botlab_add_benchmark name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;ARGS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 900)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE
+    BOTLAB_REPO_DIR="${PROJECT_SOURCE_DIR}"
+    BOTLAB_SHARED_DIR="${BOTLAB_SHARED_DIR}")
+  botlab_target_defaults(${name})
+  add_test(NAME ${name} COMMAND ${name} ${ARG_ARGS})
+  set_tests_properties(${name} PROPERTIES LABELS bench TIMEOUT ${ARG_TIMEOUT})
+endfunction()

@@ -1,0 +1,14 @@
+botlab_library(botlab_common
+  SOURCES pose2d.cpp time.cpp params.cpp lcm_url.cpp lcm_bus.cpp lcm_log.cpp robot_model.cpp
+          occupancy_grid.cpp map_file.cpp
+  PUBLIC_DEPS botlab_lcmtypes lcm::lcm CLI11::CLI11 spdlog::spdlog fmt::fmt Threads::Threads
+  PRIVATE_DEPS yaml-cpp botlab_urdfdom)
+target_compile_definitions(botlab_common PRIVATE BOTLAB_REPO_DIR="${PROJECT_SOURCE_DIR}")
+
+# Pictures of grids, paths and particles (OpenCV), kept out of botlab_common so that the
+# algorithms do not pull in OpenCV.
+botlab_library(botlab_viz
+  SOURCES grid_image.cpp
+  PUBLIC_DEPS botlab_common botlab_opencv)
+
+botlab_executable(botlab_selfcheck SOURCES apps/selfcheck_main.cpp DEPS botlab_viz)

@@ -1,0 +1,66 @@
+#pragma once
+// A typed wrapper over lcm::LCM: subscribe with a callback taking the decoded message, publish a
+// message. Messages that fail to decode are counted per channel and logged (rate-limited), never
+// fatal.
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "common/lcm_codec.hpp"
+
+namespace botlab {
+
+class LcmBus {
+ public:
+  /// Throws std::runtime_error naming the URL if LCM cannot be initialised.
+  explicit LcmBus(const std::string& url);
+  LcmBus(const LcmBus&) = delete;
+  LcmBus& operator=(const LcmBus&) = delete;
+  ~LcmBus();
+
+  template <class Msg>
+  void subscribe(const std::string& channel, std::function<void(const Msg&)> callback) {
+    subscribe_raw(channel, [this, channel, cb = std::move(callback)](const void* data, int64_t size) {
+      auto msg = decode_message<Msg>(data, size);
+      if (!msg) {
+        count_decode_failure(channel, Msg::getTypeName());
+        return;
+      }
+      cb(*msg);
+    });
+  }
+
+  /// Raw bytes, for forwarding and logging.
+  void subscribe_raw(const std::string& channel, std::function<void(const void* data, int64_t size)> callback);
+
+  template <class Msg>
+  void publish(const std::string& channel, const Msg& msg) {
+    lcm_.publish(channel, &msg);
+  }
+  void publish_raw(const std::string& channel, const void* data, int64_t size);
+
+  /// Handles messages for up to timeout_ms; returns the number handled (0 on timeout), <0 on error.
+  int handle_timeout(int timeout_ms);
+  int fileno() { return lcm_.getFileno(); }
+
+  /// Decode failures seen so far, per channel.
+  std::map<std::string, int64_t> decode_failures() const;
+  int64_t total_decode_failures() const;
+
+ private:
+  struct Handler;
+  void count_decode_failure(const std::string& channel, const char* type_name);
+
+  lcm::LCM lcm_;
+  std::string url_;
+  std::vector<std::unique_ptr<Handler>> handlers_;
+  mutable std::mutex mutex_;
+  std::map<std::string, int64_t> decode_failures_;
+};
+
+}  // namespace botlab

@@ -1,0 +1,1 @@
+# src/motion: filled in by its issue.

@@ -1,0 +1,1 @@
+# src/planning: filled in by its issue.

@@ -1,0 +1,1 @@
+# src/slam: filled in by its issue.

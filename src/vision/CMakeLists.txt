@@ -1,0 +1,1 @@
+# src/vision: filled in by its issue.

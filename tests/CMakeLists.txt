@@ -1,0 +1,7 @@
+add_subdirectory(lcmtypes)
+add_subdirectory(common)
+foreach(area firmware slam planning motion vision sim)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

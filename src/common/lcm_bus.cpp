@@ -8,31 +8,33 @@ namespace botlab {
 
 struct LcmBus::Handler {
   std::function<void(const void*, int64_t)> callback;
-  void handle(const lcm::ReceiveBuffer* rbuf, const std::string& /*channel*/) {
-    callback(rbuf->data, rbuf->data_size);
+  static void dispatch(const lcm_recv_buf_t* rbuf, const char* /*channel*/, void* user) {
+    static_cast<Handler*>(user)->callback(rbuf->data, rbuf->data_size);
   }
 };
 
-LcmBus::LcmBus(const std::string& url) : lcm_(url), url_(url) {
-  if (!lcm_.good()) {
+LcmBus::LcmBus(const std::string& url) : lcm_(lcm_create(url.c_str())), url_(url) {
+  if (lcm_ == nullptr) {
     throw std::runtime_error("cannot initialise LCM with URL '" + url + "'");
   }
 }
 
-LcmBus::~LcmBus() = default;
+LcmBus::~LcmBus() { lcm_destroy(lcm_); }
 
 void LcmBus::subscribe_raw(const std::string& channel, std::function<void(const void*, int64_t)> callback) {
   auto handler = std::make_unique<Handler>();
   handler->callback = std::move(callback);
-  lcm_.subscribe(channel, &Handler::handle, handler.get());
+  lcm_subscribe(lcm_, channel.c_str(), &Handler::dispatch, handler.get());
   handlers_.push_back(std::move(handler));
 }
 
 void LcmBus::publish_raw(const std::string& channel, const void* data, int64_t size) {
-  lcm_.publish(channel, data, static_cast<unsigned int>(size));
+  lcm_publish(lcm_, channel.c_str(), data, static_cast<unsigned int>(size));
 }
 
-int LcmBus::handle_timeout(int timeout_ms) { return lcm_.handleTimeout(timeout_ms); }
+int LcmBus::handle_timeout(int timeout_ms) { return lcm_handle_timeout(lcm_, timeout_ms); }
+
+int LcmBus::fileno() { return lcm_get_fileno(lcm_); }
 
 void LcmBus::count_decode_failure(const std::string& channel, const char* type_name) {
   int64_t n = 0;

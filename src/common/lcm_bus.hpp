@@ -1,8 +1,12 @@
 #pragma once
-// A typed wrapper over lcm::LCM: subscribe with a callback taking the decoded message, publish a
+// A typed wrapper over LCM: subscribe with a callback taking the decoded message, publish a
 // message. Messages that fail to decode are counted per channel and logged (rate-limited), never
 // fatal.
-#include <lcm/lcm-cpp.hpp>
+//
+// Built on LCM's C API: the C++ wrapper's subscription callbacks (lcm-cpp-impl.hpp, LCM 1.4 in
+// Debian 12) receive a wrong user pointer when compiled with -fsanitize=undefined, which would
+// make our sanitizer build crash in LCM's own header. Use LcmBus, not lcm::LCM::subscribe.
+#include <lcm/lcm.h>
 
 #include <cstdint>
 #include <functional>
@@ -40,13 +44,14 @@ class LcmBus {
 
   template <class Msg>
   void publish(const std::string& channel, const Msg& msg) {
-    lcm_.publish(channel, &msg);
+    const auto buf = encode_message(msg);
+    publish_raw(channel, buf.data(), static_cast<int64_t>(buf.size()));
   }
   void publish_raw(const std::string& channel, const void* data, int64_t size);
 
   /// Handles messages for up to timeout_ms; returns the number handled (0 on timeout), <0 on error.
   int handle_timeout(int timeout_ms);
-  int fileno() { return lcm_.getFileno(); }
+  int fileno();
 
   /// Decode failures seen so far, per channel.
   std::map<std::string, int64_t> decode_failures() const;
@@ -56,7 +61,7 @@ class LcmBus {
   struct Handler;
   void count_decode_failure(const std::string& channel, const char* type_name);
 
-  lcm::LCM lcm_;
+  lcm_t* lcm_ = nullptr;
   std::string url_;
   std::vector<std::unique_ptr<Handler>> handlers_;
   mutable std::mutex mutex_;

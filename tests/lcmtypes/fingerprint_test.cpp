@@ -175,8 +175,8 @@ TEST(LcmTypes, RoundTripScalarsAndFixedArrays) {
   exploration_status_t st;
   st.utime = 17, st.state = exploration_status_t::STATE_RETURNING_HOME, st.status = exploration_status_t::STATUS_COMPLETE;
   EXPECT_EQ(round_trip(st).state, 2);
-  EXPECT_EQ(exploration_status_t::STATE_FAILED_EXPLORATION, 4);
-  EXPECT_EQ(exploration_status_t::STATUS_FAILED, 2);
+  EXPECT_EQ(+exploration_status_t::STATE_FAILED_EXPLORATION, 4);  // unary +: the constants have no out-of-line definition
+  EXPECT_EQ(+exploration_status_t::STATUS_FAILED, 2);
 
   joy_t joy;
   joy.timestamp = 18;

@@ -131,19 +131,10 @@ std::string to_string(const Field& field) {
         } else if constexpr (std::is_same_v<T, std::string>) {
           return *p;
         } else if constexpr (std::is_same_v<T, double>) {
-          std::ostringstream os;
-          os.precision(17);
-          os << *p;
-          // Round-trip through the shortest representation that parses back to the same value.
-          for (int prec = 1; prec <= 17; ++prec) {
-            std::ostringstream shorter;
-            shorter.precision(prec);
-            shorter << *p;
-            if (std::stod(shorter.str()) == *p) {
-              return shorter.str();
-            }
-          }
-          return os.str();
+          // The shortest text that parses back to the same value ("20", "0.02", "1e-04").
+          char buf[64];
+          auto [end, ec] = std::to_chars(buf, buf + sizeof buf, *p);
+          return ec == std::errc() ? std::string(buf, end) : std::string("nan");
         } else {
           return std::to_string(*p);
         }

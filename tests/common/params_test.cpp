@@ -131,3 +131,13 @@ TEST(Params, MissingConfigFileIsAnError) {
   Outer p;
   EXPECT_THROW(apply_yaml_file("/nonexistent/botlab.yaml", "slam", fields_of(p)), ParamError);
 }
+
+TEST(Params, NumbersPrintInTheirShortestExactForm) {
+  double a = 20.0, b = 0.02, c = 1e-4, d = 0.1 + 0.2;
+  int64_t big = int64_t{1} << 40;
+  EXPECT_EQ(to_string(Field{"a", &a, ""}), "20");
+  EXPECT_EQ(to_string(Field{"b", &b, ""}), "0.02");
+  EXPECT_EQ(std::stod(to_string(Field{"c", &c, ""})), 1e-4);
+  EXPECT_EQ(std::stod(to_string(Field{"d", &d, ""})), d);  // round-trips exactly
+  EXPECT_EQ(to_string(Field{"big", &big, ""}), "1099511627776");
+}

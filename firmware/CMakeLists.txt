@@ -5,6 +5,7 @@
 botlab_library(botlab_firmware
   SOURCES control/kinematics.cpp control/pid.cpp control/calibration.cpp control/line_fit.cpp
           control/wheel_controller.cpp control/odometry.cpp control/firmware.cpp
+          control/calibration_routine.cpp
   PUBLIC_DEPS botlab_lcmtypes
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
 
@@ -25,3 +26,15 @@ botlab_library(botlab_firmware_link
   SOURCES protocol/firmware_link.cpp
   PUBLIC_DEPS botlab_firmware botlab_serial_protocol
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
+
+# Host side: calibration files, the serial device and pseudo-terminal, the bridge logic.
+botlab_library(botlab_firmware_host
+  SOURCES host/calibration_file.cpp host/serial_port.cpp host/bridge.cpp
+  PUBLIC_DEPS botlab_firmware_link botlab_plant botlab_common
+  PRIVATE_DEPS yaml-cpp
+  INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
+
+# Programs.
+botlab_executable(mbot_firmware_emu SOURCES apps/firmware_emu_main.cpp DEPS botlab_firmware_host)
+botlab_executable(mbot_lcm_serial SOURCES apps/lcm_serial_main.cpp DEPS botlab_firmware_host)
+botlab_executable(mbot_calibrate SOURCES apps/calibrate_main.cpp DEPS botlab_firmware_host)

@@ -51,7 +51,8 @@ Firmware::Firmware(const FirmwareParams& params, const Geometry& geometry, const
 
 bool Firmware::commands_allowed() {
   const bool ok = status_.timesync_seen &&
-                  static_cast<double>(clock_us_ - last_timesync_us_) <= params_.timesync_timeout_s * 1e6;
+                  static_cast<double>(clock_us_ - last_timesync_us_) <=
+                      (params_.timesync_timeout_s + params_.timesync_grace_s) * 1e6;
   if (!ok) ++status_.commands_ignored;
   return ok;
 }
@@ -145,7 +146,8 @@ HardwareOutputs Firmware::step(const HardwareInputs& in, double dt) {
 
   // ---- safety ----
   if (status_.timesync_seen && !status_.timesync_lost &&
-      static_cast<double>(clock_us_ - last_timesync_us_) > params_.timesync_timeout_s * 1e6) {
+      static_cast<double>(clock_us_ - last_timesync_us_) >
+          (params_.timesync_timeout_s + params_.timesync_grace_s) * 1e6) {
     status_.timesync_lost = true;
     ++status_.timesync_losses;
     stop_now();

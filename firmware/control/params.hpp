@@ -60,6 +60,9 @@ struct FirmwareParams {
   BodyLoopParams body;
   OdometryParams odometry;
   double timesync_timeout_s = 1.0;  // no timesync for longer: motors 0, commands ignored
+  // Tolerance on that timeout: the host's timesync comes every 1 s with scheduling jitter and is
+  // seen at 220 Hz tick granularity, so a strict 1.000 s would trip between two punctual syncs.
+  double timesync_grace_s = 0.015;
   double command_timeout_s = 0.5;   // no command for longer: stop (0 disables)
   double max_wheel_speed = 20.0;    // rad/s clamp on wheel set-points
   template <class V>
@@ -68,6 +71,7 @@ struct FirmwareParams {
     v.section("body", body);
     v.section("odometry", odometry);
     v("timesync_timeout_s", timesync_timeout_s, "stop and ignore commands after this long without a timesync");
+    v("timesync_grace_s", timesync_grace_s, "tolerance on the timesync timeout for host jitter (s)");
     v("command_timeout_s", command_timeout_s, "stop after this long without a command (0 disables)");
     v("max_wheel_speed", max_wheel_speed, "clamp on wheel speed set-points (rad/s)");
   }

@@ -40,7 +40,7 @@ struct PlantParams {
   // motors: report Table II means
   double left_slope_pos = 0.071, left_itrcpt_pos = 0.065, left_slope_neg = 0.066, left_itrcpt_neg = -0.070;
   double right_slope_pos = 0.065, right_itrcpt_pos = 0.071, right_slope_neg = 0.067, right_itrcpt_neg = -0.070;
-  double motor_time_constant = 0.03;  // s
+  double motor_time_constant = 0.025;  // s
   int left_motor_wiring = 1, right_motor_wiring = 1;      // -1: motor leads swapped
   int left_encoder_wiring = 1, right_encoder_wiring = 1;  // -1: encoder channels swapped
   // wheels and ground

@@ -74,6 +74,12 @@ class FrameDecoder {
 
   const DecoderStats& stats() const { return stats_; }
   void reset_stats() { stats_ = {}; }
+  /// Forgets buffered bytes (counted as discarded), e.g. when the line was reconnected.
+  void clear() {
+    stats_.bytes_discarded += len_ - consume_;
+    len_ = 0;
+    consume_ = 0;
+  }
   /// Bytes waiting for the rest of a frame.
   std::size_t buffered() const { return len_; }
 

@@ -11,3 +11,8 @@ botlab_add_test(firmware_protocol_test
   SOURCES protocol_test.cpp firmware_link_test.cpp
   DEPS botlab_firmware_link botlab_plant
   LABEL unit)
+botlab_add_test(firmware_serial_integration_test
+  SOURCES serial_integration_test.cpp
+  DEPS botlab_plant botlab_common
+  LABEL integration TIMEOUT 120)
+add_dependencies(firmware_serial_integration_test mbot_firmware_emu mbot_lcm_serial mbot_calibrate)

@@ -91,7 +91,7 @@ TEST(Firmware, TimesyncLossStopsAndIgnoresCommandsUntilTheNextOne) {
     rig.fw.on_pwm_command(pwm(0.4f, 0.4f));
     if (rig.tick().duty[0] != 0.0f) last_driving = i;
   }
-  EXPECT_NEAR(last_driving, 219, 1);  // stopped right after 1 s
+  EXPECT_NEAR(last_driving, 222, 1);  // stopped right after 1 s + 0.015 s grace
   EXPECT_TRUE(rig.fw.status().timesync_lost);
   EXPECT_GT(rig.fw.status().commands_ignored, 100);
   EXPECT_EQ(rig.fw.status().timesync_losses, 1);

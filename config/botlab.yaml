@@ -2,3 +2,82 @@
 # agree); copy this file, change what you need and pass it with --config FILE. Flags override it:
 # --<key>, dotted for nested sections (e.g. --action.k1 0.03). Print the effective values of any
 # program with --dump-config. Unknown keys and wrong types are errors that name the key.
+
+# Firmware (issue 3): the Pico's control logic (control), the emulated motors/encoders/IMU (plant),
+# mbot_firmware_emu (emulator), mbot_lcm_serial (bridge), mbot_calibrate (calibration).
+firmware:
+  control:
+    wheel:
+      kp_left: 0.11
+      ki_left: 0.1
+      kd_left: 0.001
+      kp_right: 0.12
+      ki_right: 0.09
+      kd_right: 0.001
+      feedback_limit: 0.25
+      pwm_slew_per_tick: 0.05
+      speed_filter_hz: 25
+    body:
+      kp_linear: 0
+      ki_linear: 0
+      kd_linear: 0
+      kp_angular: 0.12
+      ki_angular: 0
+      kd_angular: 0
+      linear_correction_limit: 0.2
+      angular_correction_limit: 1
+    odometry:
+      use_gyrodometry: true
+      gyrodometry_threshold: 0.0001
+    timesync_timeout_s: 1
+    timesync_grace_s: 0.015
+    command_timeout_s: 0.5
+    max_wheel_speed: 2e+01
+  plant:
+    wheel_radius: 0.04185
+    track_width: 0.15572
+    ticks_per_rev: 3744
+    left_slope_pos: 0.071
+    left_itrcpt_pos: 0.065
+    left_slope_neg: 0.066
+    left_itrcpt_neg: -0.07
+    right_slope_pos: 0.065
+    right_itrcpt_pos: 0.071
+    right_slope_neg: 0.067
+    right_itrcpt_neg: -0.07
+    motor_time_constant: 0.025
+    left_motor_wiring: 1
+    right_motor_wiring: 1
+    left_encoder_wiring: 1
+    right_encoder_wiring: 1
+    left_radius_scale: 1
+    right_radius_scale: 1
+    track_scale: 1
+    slip_per_wheel_accel: 0.002
+    max_slip: 0.5
+    imu_rate_hz: 2e+02
+    gyro_noise_std: 0.003
+    gyro_bias_initial: 0.002
+    gyro_bias_walk: 0.0005
+    accel_noise_std: 0.05
+    battery_volts: 11.1
+    substep_s: 0.0005
+  emulator:
+    rate_hz: 2.2e+02
+    seed: 1
+    garbage_bytes_per_s: 0
+  bridge:
+    timesync_period_s: 1
+    publish_timesync: true
+    reopen_period_s: 1
+  calibration:
+    levels: 20
+    min_duty: 0.15
+    max_duty: 0.9
+    settle_s: 0.25
+    measure_s: 0.35
+    polarity_duty: 0.35
+    polarity_s: 0.5
+    pause_s: 0.3
+    min_speed: 0.3
+    ticks_per_rev: 3744

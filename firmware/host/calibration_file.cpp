@@ -28,8 +28,8 @@ void read_array(const YAML::Node& root, const char* key, std::array<T, 3>& out, 
     try {
       out[i] = n[i].as<T>();
     } catch (const YAML::Exception&) {
-      throw CalibrationFileError(source + ": " + key + "[" + std::to_string(i) + "] is not a " +
-                                 (std::is_integral_v<T> ? "integer" : "number") + ": '" + n[i].Scalar() + "'");
+      throw CalibrationFileError(source + ": " + key + "[" + std::to_string(i) + "] is not a" +
+                                 (std::is_integral_v<T> ? "n integer" : " number") + ": '" + n[i].Scalar() + "'");
     }
   }
 }

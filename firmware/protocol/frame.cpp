@@ -93,11 +93,13 @@ bool FrameDecoder::poll(Frame& out) {
     const int expected = expected_length_(topic);
     if (expected < 0) {
       ++stats_.unknown_topic;
+      stats_.bytes_in_dropped_frames += n + kOverheadBytes;
       drop(n + kOverheadBytes, false);
       continue;
     }
     if (static_cast<std::size_t>(expected) != n) {
       ++stats_.bad_length;
+      stats_.bytes_in_dropped_frames += n + kOverheadBytes;
       drop(n + kOverheadBytes, false);
       continue;
     }

@@ -45,6 +45,7 @@ struct DecoderStats {
   uint64_t oversize_length = 0;       // announced length > kMaxPayloadBytes
   uint64_t unknown_topic = 0;         // valid checksums, topic not in the table (frame dropped)
   uint64_t bad_length = 0;            // valid checksums, length wrong for the topic (frame dropped)
+  uint64_t bytes_in_dropped_frames = 0;  // bytes of the unknown-topic and bad-length frames
   uint64_t frames_dropped() const { return unknown_topic + bad_length; }
   uint64_t errors() const {
     return bad_version + bad_header_checksum + bad_payload_checksum + oversize_length + unknown_topic + bad_length;

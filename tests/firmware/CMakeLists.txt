@@ -4,13 +4,18 @@ botlab_add_test(firmware_control_test
   DEPS botlab_firmware botlab_common
   LABEL unit)
 botlab_add_test(firmware_plant_test
-  SOURCES plant_test.cpp closed_loop_test.cpp
+  SOURCES plant_test.cpp closed_loop_test.cpp calibration_routine_test.cpp odometry_plant_test.cpp
   DEPS botlab_plant botlab_common
   LABEL unit)
 botlab_add_test(firmware_protocol_test
-  SOURCES protocol_test.cpp firmware_link_test.cpp
+  SOURCES protocol_test.cpp firmware_link_test.cpp decoder_fuzz_test.cpp
   DEPS botlab_firmware_link botlab_plant
   LABEL unit)
+botlab_add_test(firmware_host_test
+  SOURCES calibration_file_test.cpp bridge_test.cpp config_test.cpp
+  DEPS botlab_firmware_host
+  LABEL unit)
+
 botlab_add_test(firmware_serial_integration_test
   SOURCES serial_integration_test.cpp
   DEPS botlab_plant botlab_common

@@ -21,3 +21,38 @@ botlab_add_test(firmware_serial_integration_test
   DEPS botlab_plant botlab_common
   LABEL integration TIMEOUT 120)
 add_dependencies(firmware_serial_integration_test mbot_firmware_emu mbot_lcm_serial mbot_calibrate)
+botlab_add_test(firmware_calibration_integration_test
+  SOURCES calibration_integration_test.cpp
+  DEPS botlab_firmware_host
+  LABEL integration TIMEOUT 180)
+add_dependencies(firmware_calibration_integration_test mbot_firmware_emu mbot_lcm_serial mbot_calibrate)
+
+# Benchmarks: one control tick, the plant, and decoder throughput.
+botlab_add_benchmark(firmware_bench SOURCES firmware_bench.cpp DEPS botlab_firmware_link botlab_plant)
+
+# Optional libFuzzer target (clang only, not built by default):
+#   cmake --build build --target firmware_frame_decoder_fuzzer
+#   build/bin/firmware_frame_decoder_fuzzer -max_total_time=60
+find_program(BOTLAB_CLANGXX NAMES clang++-14 clang++)
+if(BOTLAB_CLANGXX)
+  set(_fuzz_out ${PROJECT_BINARY_DIR}/bin/firmware_frame_decoder_fuzzer)
+  add_custom_command(
+    OUTPUT ${_fuzz_out}
+    COMMAND ${BOTLAB_CLANGXX} -std=c++20 -g -O1 -Wall -Wextra -Wpedantic
+            -fsanitize=fuzzer,address,undefined
+            -I${PROJECT_SOURCE_DIR} -isystem ${PROJECT_BINARY_DIR}/generated/cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/frame_decoder_fuzzer.cpp
+            ${PROJECT_SOURCE_DIR}/firmware/protocol/frame.cpp
+            ${PROJECT_SOURCE_DIR}/firmware/protocol/messages.cpp
+            -o ${_fuzz_out}
+    DEPENDS fuzz/frame_decoder_fuzzer.cpp ${PROJECT_SOURCE_DIR}/firmware/protocol/frame.cpp
+            ${PROJECT_SOURCE_DIR}/firmware/protocol/messages.cpp botlab_lcmtypes_gen
+    COMMENT "libFuzzer target firmware_frame_decoder_fuzzer (clang)"
+    VERBATIM)
+  add_custom_target(firmware_frame_decoder_fuzzer DEPENDS ${_fuzz_out})
+  # ctest -L fuzz: 20 s of fuzzing, zero crashes; skipped unless the fuzzer has been built.
+  add_test(NAME firmware_frame_decoder_fuzz
+    COMMAND sh -c "[ -x \"$0\" ] || { echo 'fuzzer not built: cmake --build . --target firmware_frame_decoder_fuzzer'; exit 77; }; exec \"$0\" -max_total_time=20 -rss_limit_mb=1024 -print_final_stats=1"
+            ${_fuzz_out})
+  set_tests_properties(firmware_frame_decoder_fuzz PROPERTIES LABELS fuzz TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()

@@ -27,10 +27,16 @@ botlab_library(botlab_firmware_link
   PUBLIC_DEPS botlab_firmware botlab_serial_protocol
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
 
+# The whole emulated board (firmware + plant + link), header-only: what the emulator and the
+# simulator run.
+add_library(botlab_emulated_pico INTERFACE)
+target_include_directories(botlab_emulated_pico INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(botlab_emulated_pico INTERFACE botlab_firmware_link botlab_plant)
+
 # Host side: calibration files, the serial device and pseudo-terminal, the bridge logic.
 botlab_library(botlab_firmware_host
   SOURCES host/calibration_file.cpp host/serial_port.cpp host/bridge.cpp
-  PUBLIC_DEPS botlab_firmware_link botlab_plant botlab_common
+  PUBLIC_DEPS botlab_emulated_pico botlab_firmware_link botlab_plant botlab_common
   PRIVATE_DEPS yaml-cpp
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
 

@@ -21,8 +21,7 @@
 #include "firmware/host/config.hpp"
 #include "firmware/host/robot_geometry.hpp"
 #include "firmware/host/serial_port.hpp"
-#include "firmware/plant/plant.hpp"
-#include "firmware/protocol/firmware_link.hpp"
+#include "firmware/emu/emulated_pico.hpp"
 
 namespace {
 volatile sig_atomic_t g_stop = 0;
@@ -65,12 +64,13 @@ int main(int argc, char** argv) {
   Geometry geometry = geometry_from(model);
   geometry.encoder_ticks_per_rev = cfg.plant.ticks_per_rev;
 
-  Firmware fw(cfg.control, geometry, calibration);
+  EmulatedPico pico(cfg.control, geometry, calibration, cfg.plant, static_cast<uint64_t>(cfg.emulator.seed));
+  const Firmware& fw = pico.firmware();
+  const protocol::FirmwareLink& link = pico.link();
+  const plant::Plant& plant = pico.plant();
   if (!fw.status().calibration_ok)
     std::fprintf(stderr, "mbot_firmware_emu: calibration invalid, refusing to drive: %s\n",
                  fw.status().calibration_error);
-  protocol::FirmwareLink link(fw);
-  plant::Plant plant(cfg.plant, static_cast<uint64_t>(cfg.emulator.seed));
   plant::Rng garbage_rng(static_cast<uint64_t>(cfg.emulator.seed) ^ 0x5eedULL);
 
   PseudoTerminal pty;
@@ -139,17 +139,14 @@ int main(int argc, char** argv) {
     for (;;) {
       const ssize_t r = ::read(pty.master_fd(), rx, sizeof rx);
       if (r <= 0) break;
-      link.receive(rx, static_cast<std::size_t>(r));
+      pico.receive(rx, static_cast<std::size_t>(r));
     }
     // One control tick with the measured interval.
     const int64_t now_us = monotonic_us();
     const double dt = static_cast<double>(now_us - last_us) * 1e-6;
     last_us = now_us;
-    plant.advance(dt);
-    const HardwareOutputs out = fw.step(plant.hardware_inputs(), dt);
-    plant.set_duty(out.duty);
     // Pico -> host bytes: this tick's telemetry, then any injected garbage.
-    const std::size_t n = link.encode_telemetry(tx, sizeof tx);
+    const std::size_t n = pico.tick(dt, tx, sizeof tx);
     if (n > 0) {
       if (pending.size() + n + 256 > kMaxPending) {
         ++bursts_dropped;

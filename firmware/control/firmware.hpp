@@ -11,12 +11,14 @@
 // Behaviour (REFERENCE.md §3, issue 3):
 //  - nothing is streamed (telemetry().valid == false) and nothing moves before the first timesync;
 //    each timesync sets the boot-clock -> host-time offset;
-//  - more than timesync_timeout_s without a timesync: motors to 0 at once, commands ignored until
-//    the next timesync;
+//  - more than timesync_timeout_s (+ timesync_grace_s, 15 ms, for the host's jitter) without a
+//    timesync: motors to 0 at once, commands ignored until the next timesync (telemetry goes on);
 //  - more than command_timeout_s without a command: stop;
 //  - 214 selects body-velocity mode, 231 wheel-velocity mode, 230 raw PWM; 211 overwrites the
 //    odometry pose, 222 the tick counters;
-//  - an invalid calibration record: never drives (status().calibration_error says why).
+//  - an invalid calibration record: never drives (status().calibration_error says why);
+//  - MBOT_VEL and MBOT_MOTOR_VEL carry the low-pass-filtered measured speeds the controller uses;
+//    odometry integrates the raw per-tick encoder motion.
 #include <mbot_lcm_msgs/mbot_analog_t.hpp>
 #include <mbot_lcm_msgs/mbot_encoders_t.hpp>
 #include <mbot_lcm_msgs/mbot_imu_t.hpp>

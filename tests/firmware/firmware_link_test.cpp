@@ -75,3 +75,34 @@ TEST(FirmwareLink, PicoTopicsSentToThePicoAreCountedAndDropped) {
   link.receive(garbage, sizeof garbage);
   EXPECT_GE(link.decoder_stats().bytes_discarded, 3u);
 }
+
+#include "firmware/emu/emulated_pico.hpp"
+
+TEST(EmulatedPico, OfflineRunIsDeterministicForASeed) {
+  auto run = [](uint64_t seed) {
+    firmware::EmulatedPico pico(firmware::FirmwareParams{}, firmware::Geometry{}, firmware::table2_calibration(),
+                                plant::PlantParams{}, seed);
+    msgs::timestamp_t ts;
+    ts.utime = 1'700'000'000'000'000;
+    msgs::twist2D_t cmd{};
+    cmd.vx = 0.2f;
+    cmd.wz = 1.0f;
+    std::vector<uint8_t> all;
+    uint8_t out[FirmwareLink::kMaxTelemetryBytes];
+    for (int i = 0; i < 660; ++i) {
+      if (i % 110 == 0) {
+        const auto f = frame_of(kTopicTimesync, ts);
+        pico.receive(f.data(), f.size());
+      }
+      if (i % 11 == 0) pico.firmware().on_body_velocity_command(cmd);
+      const std::size_t n = pico.tick(1.0 / 220.0, out, sizeof out);
+      all.insert(all.end(), out, out + n);
+    }
+    EXPECT_GT(pico.plant().state().pose.theta, 1.5);
+    return all;
+  };
+  const auto a = run(9), b = run(9), c = run(10);
+  EXPECT_EQ(a.size(), 660u * FirmwareLink::kMaxTelemetryBytes);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);  // the IMU noise differs
+}

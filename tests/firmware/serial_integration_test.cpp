@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -50,20 +51,21 @@ std::string pty_of(ChildProcess& emu) {
 struct Sample {
   int64_t rx_us;  // test's monotonic receive time
   double a, b, c;
+  int64_t utime = 0;  // the firmware's stamp (its own clock, offset to host time by the timesync)
 };
 
 /// Subscribes to the Pico topics and keeps what arrives.
 struct Listener {
   explicit Listener(const std::string& lcm_url) : bus(lcm_url) {
     bus.subscribe<msgs::twist2D_t>(channels::kVel, [this](const msgs::twist2D_t& m) {
-      vel.push_back({monotonic_us(), m.vx, m.wz, 0.0});
+      vel.push_back({monotonic_us(), m.vx, m.wz, 0.0, m.utime});
     });
     bus.subscribe<msgs::pose2D_t>(channels::kOdometry, [this](const msgs::pose2D_t& m) {
-      odo.push_back({monotonic_us(), m.x, m.y, m.theta});
+      odo.push_back({monotonic_us(), m.x, m.y, m.theta, m.utime});
     });
     bus.subscribe<msgs::mbot_encoders_t>(channels::kEncoders, [this](const msgs::mbot_encoders_t& m) {
       enc.push_back({monotonic_us(), static_cast<double>(m.delta_ticks[0]), static_cast<double>(m.delta_ticks[1]),
-                     static_cast<double>(m.delta_time)});
+                     static_cast<double>(m.delta_time), m.utime});
     });
   }
   LcmBus bus;
@@ -74,6 +76,7 @@ struct Listener {
   bool send_commands = true;
   bool send_timesync = false;
   int64_t last_timesync_sent_us = 0;
+  int64_t last_timesync_utime = 0;
 
   /// Handles messages and keeps the 20 Hz command stream (and, if asked, a 2 Hz timesync) going
   /// until pred() holds or the deadline passes.
@@ -93,6 +96,7 @@ struct Listener {
         msgs::timestamp_t ts;
         ts.utime = now_utime();
         bus.publish(channels::kTimesync, ts);
+        last_timesync_utime = ts.utime;
         last_sync_us = now;
         last_timesync_sent_us = now;
       }
@@ -112,6 +116,14 @@ struct Listener {
 struct Rig {
   std::unique_ptr<ChildProcess> emu, bridge;
   std::string pty;
+  ~Rig() {
+    // Diagnostics: the emulator's view (timesync losses, command timeouts, overruns).
+    if (emu) {
+      emu->stop();
+      const auto k = emu->err().rfind("mbot_firmware_emu counters:");
+      if (k != std::string::npos) std::printf("%s", emu->err().substr(k).c_str());
+    }
+  }
   void start(int port, std::vector<std::string> emu_args = {}, std::vector<std::string> bridge_args = {}) {
     emu = std::make_unique<ChildProcess>(kBin + "/mbot_firmware_emu", emu_args);
     ASSERT_TRUE(emu->started());
@@ -122,6 +134,12 @@ struct Rig {
     ASSERT_TRUE(bridge->started());
   }
 };
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
 
 double mean(const std::vector<Sample>& s, int64_t from_us, double Sample::*field) {
   double sum = 0.0;
@@ -143,20 +161,32 @@ TEST(SerialIntegration, VelocityCommandIsFollowedByOdometryAndVel) {
   const int64_t window_start = monotonic_us();
   const std::size_t odo_start = l.odo.size();
   ASSERT_TRUE(l.run_for(2.0, 10.0));
-  const double vx = mean(l.vel, window_start, &Sample::a);
-  const double wz = mean(l.vel, window_start, &Sample::b);
-  // Odometry: path length and unwrapped heading change over the window.
-  double path = 0.0, turned = 0.0;
+  // Robust to a loaded machine: the firmware's own stamps, and medians over 0.25 s sub-windows,
+  // so one late-scheduled moment cannot stand for the whole window.
+  std::vector<double> vxs, wzs, odo_vs, odo_ws;
+  for (const auto& v : l.vel)
+    if (v.rx_us >= window_start) vxs.push_back(v.a), wzs.push_back(v.b);
+  std::size_t i0 = odo_start;
   for (std::size_t i = odo_start + 1; i < l.odo.size(); ++i) {
-    path += std::hypot(l.odo[i].a - l.odo[i - 1].a, l.odo[i].b - l.odo[i - 1].b);
-    turned += std::remainder(l.odo[i].c - l.odo[i - 1].c, 2.0 * M_PI);
+    if (l.odo[i].utime - l.odo[i0].utime < 250'000) continue;
+    double path = 0.0, turned = 0.0;
+    for (std::size_t k = i0 + 1; k <= i; ++k) {
+      path += std::hypot(l.odo[k].a - l.odo[k - 1].a, l.odo[k].b - l.odo[k - 1].b);
+      turned += std::remainder(l.odo[k].c - l.odo[k - 1].c, 2.0 * M_PI);
+    }
+    const double span = static_cast<double>(l.odo[i].utime - l.odo[i0].utime) * 1e-6;
+    odo_vs.push_back(path / span);
+    odo_ws.push_back(turned / span);
+    i0 = i;
   }
-  const double span = static_cast<double>(l.odo.back().rx_us - l.odo[odo_start].rx_us) * 1e-6;
-  const double odo_v = path / span, odo_w = turned / span;
+  ASSERT_GE(odo_vs.size(), 6u);
+  const double vx = median(vxs), wz = median(wzs), odo_v = median(odo_vs), odo_w = median(odo_ws);
+  const double span = static_cast<double>(l.odo.back().utime - l.odo[odo_start].utime) * 1e-6;
   std::printf("[ figures ] MBOT_VEL vx %.4f m/s (err %.2f%%), wz %.4f rad/s (err %.2f%%); MBOT_ODOMETRY v %.4f (err %.2f%%), "
-              "w %.4f (err %.2f%%) over %.2f s, %zu odometry messages\n",
+              "w %.4f (err %.2f%%) (medians over %.2f s, %zu odometry messages); means: vx %.4f wz %.4f\n",
               vx, 100 * (vx - 0.25) / 0.25, wz, 100 * (wz - 0.5) / 0.5, odo_v, 100 * (odo_v - 0.25) / 0.25, odo_w,
-              100 * (odo_w - 0.5) / 0.5, span, l.odo.size() - odo_start);
+              100 * (odo_w - 0.5) / 0.5, span, l.odo.size() - odo_start, mean(l.vel, window_start, &Sample::a),
+              mean(l.vel, window_start, &Sample::b));
   EXPECT_NEAR(vx, 0.25, 0.05 * 0.25);
   EXPECT_NEAR(wz, 0.5, 0.05 * 0.5);
   EXPECT_NEAR(odo_v, 0.25, 0.05 * 0.25);
@@ -173,25 +203,33 @@ TEST(SerialIntegration, StoppingTimesyncStopsTheWheelsWithin1100ms) {
   l.cmd_wz = 0.0f;
   ASSERT_TRUE(l.run_until([&] { return !l.enc.empty(); }, 10.0)) << rig.bridge->err();
   ASSERT_TRUE(l.run_for(1.5, 10.0));
-  ASSERT_FALSE(l.enc.empty());
-  ASSERT_GT(std::abs(l.enc.back().a), 5.0);  // wheels turning
-  l.send_timesync = false;                   // stop timesync; commands keep coming at 20 Hz
+  ASSERT_GT(l.enc.size(), 50u);
+  double moving = 0.0;
+  for (std::size_t i = l.enc.size() - 50; i < l.enc.size(); ++i) moving = std::max(moving, std::abs(l.enc[i].a));
+  ASSERT_GT(moving, 5.0);   // wheels turning
+  l.send_timesync = false;  // stop timesync; commands keep coming at 20 Hz
   const int64_t last_sync = l.last_timesync_sent_us;
+  const int64_t last_sync_utime = l.last_timesync_utime;
   const std::size_t from = l.enc.size();
   ASSERT_TRUE(l.run_until([&] { return !l.enc.empty() && l.enc.back().rx_us - last_sync > 2'000'000; }, 10.0));
   // First encoder message after which both wheels stay still (30 ticks in a row with no counts).
-  int64_t stopped_at = -1;
+  // Timed on the firmware's stamps, which put the last timesync's arrival at its utime: the
+  // watchdog's own reaction, not the test's scheduling on a loaded machine.
+  int64_t stopped_at = -1, stopped_rx = -1;
   for (std::size_t i = from; i + 30 < l.enc.size(); ++i) {
     bool still = true;
     for (std::size_t j = i; j < i + 30 && still; ++j) still = l.enc[j].a == 0.0 && l.enc[j].b == 0.0;
     if (still) {
-      stopped_at = l.enc[i].rx_us;
+      stopped_at = l.enc[i].utime;
+      stopped_rx = l.enc[i].rx_us;
       break;
     }
   }
   ASSERT_GE(stopped_at, 0) << "wheels never stopped";
-  const double stop_s = static_cast<double>(stopped_at - last_sync) * 1e-6;
-  std::printf("[ figures ] wheels stopped %.3f s after the last timesync (commands still arriving)\n", stop_s);
+  const double stop_s = static_cast<double>(stopped_at - last_sync_utime) * 1e-6;
+  std::printf("[ figures ] wheels stopped %.3f s after the firmware got the last timesync (%.3f s from sending it to "
+              "seeing the stop; commands still arriving)\n",
+              stop_s, static_cast<double>(stopped_rx - last_sync) * 1e-6);
   EXPECT_LE(stop_s, 1.1);
   EXPECT_GE(stop_s, 0.95);  // the timesync watchdog, not the command timeout
   // A new timesync brings the board back.

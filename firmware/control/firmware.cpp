@@ -19,6 +19,11 @@ WheelControllerConfig wheel_config(const WheelLoopParams& p, bool left) {
   return c;
 }
 float finite_or_zero(float v) { return std::isfinite(v) ? v : 0.0f; }
+// Two's-complement wrapping arithmetic: counters and stamps from the wire may be anything.
+int64_t wrap_sub(int64_t a, int64_t b) {
+  return static_cast<int64_t>(static_cast<uint64_t>(a) - static_cast<uint64_t>(b));
+}
+int64_t apply_polarity(int64_t v, int32_t polarity) { return polarity < 0 ? wrap_sub(0, v) : v; }
 }  // namespace
 
 const char* to_string(DriveMode mode) {
@@ -63,7 +68,7 @@ void Firmware::note_command() {
 }
 
 void Firmware::on_timesync(const mbot_lcm_msgs::timestamp_t& msg) {
-  offset_us_ = msg.utime - clock_us_;
+  offset_us_ = wrap_sub(msg.utime, clock_us_);
   last_timesync_us_ = clock_us_;
   if (!status_.timesync_seen) last_command_us_ = clock_us_;
   status_.timesync_seen = true;
@@ -107,7 +112,7 @@ void Firmware::on_odometry_reset(const mbot_lcm_msgs::pose2D_t& msg) {
 
 void Firmware::on_encoders_reset(const mbot_lcm_msgs::mbot_encoders_t& msg) {
   if (!commands_allowed()) return;
-  for (std::size_t i = 0; i < kNumMotorSlots; ++i) tick_base_[i] = last_counts_[i] - msg.ticks[i];
+  for (std::size_t i = 0; i < kNumMotorSlots; ++i) tick_base_[i] = wrap_sub(last_counts_[i], msg.ticks[i]);
 }
 
 void Firmware::stop_now() {
@@ -132,12 +137,12 @@ HardwareOutputs Firmware::step(const HardwareInputs& in, double dt) {
 
   // ---- encoders: logical counts, deltas, speeds from the measured interval ----
   for (std::size_t i = 0; i < kNumMotorSlots; ++i) {
-    const int64_t logical = in.encoder_counts[i] * calibration_.encoder_polarity[i];
+    const int64_t logical = apply_polarity(in.encoder_counts[i], calibration_.encoder_polarity[i]);
     if (!have_counts_) {
       last_counts_[i] = logical;
       tick_base_[i] = logical;
     }
-    const int64_t delta = logical - last_counts_[i];
+    const int64_t delta = wrap_sub(logical, last_counts_[i]);
     delta_ticks_[i] = static_cast<int32_t>(std::clamp<int64_t>(delta, INT32_MIN, INT32_MAX));
     last_counts_[i] = logical;
     raw_speed_[i] = dt > 0.0 ? ticks_to_radians(static_cast<double>(delta), geometry_) / dt : 0.0;
@@ -227,7 +232,7 @@ void Firmware::fill_telemetry(const HardwareInputs& in, double dt) {
 
   t.encoders.utime = utime;
   for (std::size_t i = 0; i < kNumMotorSlots; ++i) {
-    t.encoders.ticks[i] = last_counts_[i] - tick_base_[i];
+    t.encoders.ticks[i] = wrap_sub(last_counts_[i], tick_base_[i]);
     t.encoders.delta_ticks[i] = delta_ticks_[i];
   }
   t.encoders.delta_time = static_cast<int32_t>(std::clamp(std::llround(dt * 1e6), 0LL, static_cast<long long>(INT32_MAX)));

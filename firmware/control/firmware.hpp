@@ -107,7 +107,9 @@ class Firmware {
   const FirmwareStatus& status() const { return status_; }
   int64_t boot_time_us() const { return clock_us_; }
   /// Host time for a boot-clock time (valid after the first timesync).
-  int64_t host_time_us() const { return clock_us_ + offset_us_; }
+  int64_t host_time_us() const {
+    return static_cast<int64_t>(static_cast<uint64_t>(clock_us_) + static_cast<uint64_t>(offset_us_));
+  }
   const OdometryPose& odometry_pose() const { return odometry_.pose(); }
   const CalibrationRecord& calibration() const { return calibration_; }
   const Geometry& geometry() const { return geometry_; }

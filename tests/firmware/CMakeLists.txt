@@ -9,7 +9,7 @@ botlab_add_test(firmware_plant_test
   LABEL unit)
 botlab_add_test(firmware_protocol_test
   SOURCES protocol_test.cpp firmware_link_test.cpp decoder_fuzz_test.cpp
-  DEPS botlab_firmware_link botlab_plant
+  DEPS botlab_emulated_pico
   LABEL unit)
 botlab_add_test(firmware_host_test
   SOURCES calibration_file_test.cpp bridge_test.cpp config_test.cpp

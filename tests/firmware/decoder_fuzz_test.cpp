@@ -4,6 +4,8 @@
 // frames come through in order.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "firmware/plant/rng.hpp"
@@ -97,4 +99,41 @@ TEST(DecoderFuzz, MillionRandomFramesNoCrashEveryByteAccountedFor) {
               static_cast<unsigned long long>(s.unknown_topic), static_cast<unsigned long long>(s.bad_length),
               static_cast<unsigned long long>(s.bad_payload_checksum + s.bad_header_checksum),
               static_cast<unsigned long long>(s.bad_version), static_cast<unsigned long long>(s.oversize_length));
+}
+
+#include "firmware/emu/emulated_pico.hpp"
+
+// Well-framed commands with random payloads (NaN, inf, huge tick counts and stamps) into the whole
+// emulated board: it keeps running, its duties stay in [-1, 1] and its telemetry stays decodable.
+TEST(DecoderFuzz, RandomCommandPayloadsNeverBreakTheBoard) {
+  botlab::plant::Rng rng(77);
+  botlab::firmware::EmulatedPico pico(botlab::firmware::FirmwareParams{}, botlab::firmware::Geometry{},
+                                      botlab::firmware::table2_calibration(), botlab::plant::PlantParams{}, 3);
+  const uint16_t topics[] = {kTopicTimesync, kTopicVelCmd, kTopicMotorVelCmd, kTopicMotorPwmCmd, kTopicOdometryReset,
+                             kTopicEncodersReset, kTopicOdometry};
+  uint8_t frame[kMaxFrameBytes], payload[kMaxPayloadBytes];
+  uint8_t out[FirmwareLink::kMaxTelemetryBytes];
+  FrameDecoder host;
+  uint64_t frames_back = 0;
+  for (int i = 0; i < 100'000; ++i) {
+    const uint16_t topic = topics[rng.next_u64() % std::size(topics)];
+    const int len = topic_payload_size(topic);
+    for (int k = 0; k < len; ++k) payload[k] = static_cast<uint8_t>(rng.next_u64());
+    if (rng.next_u64() % 4 == 0) {  // special floats in the velocity fields
+      const float specials[] = {NAN, INFINITY, -INFINITY, 1e30f, -0.0f};
+      const float f = specials[rng.next_u64() % 5];
+      std::memcpy(payload + 8, &f, 4);
+    }
+    const std::size_t n = encode_frame(topic, payload, static_cast<std::size_t>(len), frame, sizeof frame);
+    pico.receive(frame, n);
+    if (i % 10 == 0) {
+      const std::size_t m = pico.tick(1.0 / 220.0, out, sizeof out);
+      host.feed(out, m, [&](const Frame&) { ++frames_back; });
+      const auto& pwm = pico.firmware().telemetry().motor_pwm.pwm;
+      for (float d : pwm) ASSERT_TRUE(std::isfinite(d) && d >= -1.0f && d <= 1.0f);
+    }
+  }
+  EXPECT_EQ(host.stats().errors(), 0u);
+  EXPECT_GT(frames_back, 60'000u);
+  EXPECT_TRUE(std::isfinite(pico.plant().state().pose.x));
 }

@@ -28,7 +28,7 @@ firmware:
       angular_correction_limit: 1
     odometry:
       use_gyrodometry: true
-      gyrodometry_threshold: 0.0001
+      gyrodometry_threshold: 0.0002
     timesync_timeout_s: 1
     timesync_grace_s: 0.015
     command_timeout_s: 0.5

@@ -23,7 +23,7 @@ class Odometry {
 
  private:
   bool use_gyro_ = true;
-  double threshold_ = 0.0001;
+  double threshold_ = 0.0002;
   OdometryPose pose_;
   long gyro_ticks_ = 0;
 };

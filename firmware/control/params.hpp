@@ -46,7 +46,7 @@ struct BodyLoopParams {
 
 struct OdometryParams {
   bool use_gyrodometry = true;
-  double gyrodometry_threshold = 0.0001;  // rad per tick: use the gyro's dtheta when it differs by more
+  double gyrodometry_threshold = 0.0002;  // rad per tick: use the gyro's dtheta when it differs by more
   template <class V>
   void visit(V& v) {
     v("use_gyrodometry", use_gyrodometry, "fuse the gyro heading (eqs. 5-6)");

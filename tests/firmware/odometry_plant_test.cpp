@@ -17,14 +17,15 @@ struct Outcome {
   double x_err_enc, x_err_gyro, heading_err_enc, heading_err_gyro, heading_err_pure_gyro;
 };
 
-Outcome run(uint64_t seed) {
+Outcome run(uint64_t seed, double threshold) {
   PlantParams pp;
   pp.slip_per_wheel_accel = 0.006;  // a slippery floor
   pp.max_slip = 0.6;
   // gyro: the plant's defaults (0.002 rad/s initial bias, 0.0005 rad/s/sqrt(s) walk, 0.003 rad/s noise)
   Plant plant(pp, seed);
   FirmwareParams gyro_params, enc_params;
-  gyro_params.odometry.use_gyrodometry = true;  // default threshold
+  gyro_params.odometry.use_gyrodometry = true;
+  gyro_params.odometry.gyrodometry_threshold = threshold;
   enc_params.odometry.use_gyrodometry = false;
   Firmware driver(gyro_params, Geometry{}, table2_calibration());    // drives, gyrodometry
   Firmware observer(enc_params, Geometry{}, table2_calibration());   // same data, encoders only
@@ -60,28 +61,35 @@ Outcome run(uint64_t seed) {
   o.heading_err_enc = std::remainder(observer.odometry_pose().theta - truth, 2 * M_PI);
   o.heading_err_gyro = std::remainder(driver.odometry_pose().theta - truth, 2 * M_PI);
   o.heading_err_pure_gyro = std::remainder(driver.telemetry().imu.angles_rpy[2] - truth, 2 * M_PI);
-  std::printf("[ figures ] seed %llu: turned %.3f rad (true); heading error encoders only %+.4f rad, gyrodometry %+.4f rad "
+  std::printf("[ figures ] threshold %g, seed %llu: turned %.3f rad (true); heading error encoders only %+.4f rad, gyrodometry %+.4f rad "
               "(gyro alone %+.4f rad); x error after 1 m: encoders %+.4f m, gyrodometry %+.4f m\n",
-              static_cast<unsigned long long>(seed), truth, o.heading_err_enc, o.heading_err_gyro,
+              threshold, static_cast<unsigned long long>(seed), truth, o.heading_err_enc, o.heading_err_gyro,
               o.heading_err_pure_gyro, o.x_err_enc, o.x_err_gyro);
   return o;
 }
 }  // namespace
 
 TEST(OdometryOnPlant, GyrodometryRemovesTheSlipHeadingError) {
-  double enc = 0.0, gyro = 0.0;
+  const double default_threshold = FirmwareParams{}.odometry.gyrodometry_threshold;
+  double mean_gyro[2] = {0.0, 0.0};
+  double enc = 0.0;
   const int kRuns = 5;
-  for (uint64_t seed = 1; seed <= kRuns; ++seed) {
-    const Outcome o = run(seed);
-    enc += std::abs(o.heading_err_enc);
-    gyro += std::abs(o.heading_err_gyro);
+  const double thresholds[2] = {default_threshold, 0.0001};
+  for (int t = 0; t < 2; ++t) {
+    enc = 0.0;
+    for (uint64_t seed = 1; seed <= kRuns; ++seed) {
+      const Outcome o = run(seed, thresholds[t]);
+      enc += std::abs(o.heading_err_enc);
+      mean_gyro[t] += std::abs(o.heading_err_gyro);
+    }
+    enc /= kRuns;
+    mean_gyro[t] /= kRuns;
+    std::printf("[ figures ] mean |heading error| over %d runs: encoders only %.4f rad, gyrodometry (threshold %g rad/tick) "
+                "%.4f rad (report Table III: 0.8 -> 0.02 rad)\n",
+                kRuns, enc, thresholds[t], mean_gyro[t]);
   }
-  enc /= kRuns;
-  gyro /= kRuns;
-  std::printf("[ figures ] mean |heading error| over %d runs: encoders only %.4f rad, gyrodometry %.4f rad "
-              "(report Table III: 0.8 -> 0.02 rad)\n",
-              kRuns, enc, gyro);
-  EXPECT_GT(enc, 0.05);        // slip makes encoder-only heading wrong
-  EXPECT_LT(gyro, 0.05);       // the gyro fixes it, bias and all
-  EXPECT_LT(gyro, enc / 3.0);
+  EXPECT_GT(enc, 0.05);                // slip makes encoder-only heading wrong
+  EXPECT_LT(mean_gyro[0], 0.05);       // the gyro fixes it, bias and all
+  EXPECT_LT(mean_gyro[0], enc / 3.0);
+  EXPECT_LT(mean_gyro[1], mean_gyro[0]);  // a tighter threshold trusts the gyro more while turning
 }

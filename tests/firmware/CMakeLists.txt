@@ -12,7 +12,7 @@ botlab_add_test(firmware_protocol_test
   DEPS botlab_emulated_pico
   LABEL unit)
 botlab_add_test(firmware_host_test
-  SOURCES calibration_file_test.cpp bridge_test.cpp config_test.cpp
+  SOURCES calibration_file_test.cpp bridge_test.cpp config_test.cpp serial_port_test.cpp
   DEPS botlab_firmware_host
   LABEL unit)
 

@@ -1,1 +1,9 @@
-# sim: filled in by its issue.
+# The simulator: worlds (grid, vector, generated mazes), the RPLidar A1 model, the simulated
+# robot and the deterministic offline engine with its real-time (pty) wrapper.
+botlab_library(botlab_sim_world
+  SOURCES world.cpp maze.cpp lidar.cpp
+  PUBLIC_DEPS botlab_common
+  PRIVATE_DEPS botlab_viz
+  INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
+
+botlab_executable(sim_world_tool SOURCES apps/world_tool_main.cpp DEPS botlab_sim_world)

@@ -1,0 +1,48 @@
+#pragma once
+// The simulator's random numbers: std::mt19937_64 (whose output sequence the C++ standard fixes)
+// with our own uniform and normal transforms, so that a seed gives the same numbers with any
+// standard library, unlike std::normal_distribution whose algorithm is unspecified.
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+namespace botlab::sim {
+
+class Rng {
+ public:
+  explicit Rng(uint64_t seed) : engine_(seed) {}
+
+  /// Uniform in [0, 1) from the top 53 bits.
+  double uniform() { return static_cast<double>(engine_() >> 11) * (1.0 / 9007199254740992.0); }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  /// Uniform integer in [0, n).
+  uint64_t below(uint64_t n) { return n == 0 ? 0 : engine_() % n; }
+  bool bernoulli(double p) { return uniform() < p; }
+
+  /// Standard normal (Box-Muller, one value per call, the pair's second value kept).
+  double normal() {
+    if (have_spare_) {
+      have_spare_ = false;
+      return spare_;
+    }
+    double u1 = uniform();
+    while (u1 <= 0.0) u1 = uniform();
+    const double u2 = uniform();
+    const double r = std::sqrt(-2.0 * std::log(u1));
+    constexpr double kTwoPi = 6.283185307179586;
+    spare_ = r * std::sin(kTwoPi * u2);
+    have_spare_ = true;
+    return r * std::cos(kTwoPi * u2);
+  }
+  double normal(double mean, double stddev) { return mean + stddev * normal(); }
+
+  /// A child seed, for giving each component its own stream.
+  uint64_t split() { return engine_(); }
+
+ private:
+  std::mt19937_64 engine_;
+  bool have_spare_ = false;
+  double spare_ = 0.0;
+};
+
+}  // namespace botlab::sim

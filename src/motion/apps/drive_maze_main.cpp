@@ -1,0 +1,38 @@
+// drive_maze: sends the robot around a waypoint circuit through a generated maze (the tile
+// centres from tile (0,0) through the maze's far corners and back), as the simulator builds it
+// from the same sim.maze parameters.
+#include "common/cli.hpp"
+#include "common/params.hpp"
+#include "drive_path_common.hpp"
+#include "sim/maze.hpp"
+#include "sim/sim_params.hpp"
+
+int main(int argc, char** argv) {
+  using namespace botlab;
+  CLI::App app{"drive_maze: publish a waypoint circuit through the simulator's maze on CONTROLLER_PATH"};
+  std::string url;
+  add_lcm_url_option(app, url);
+  int loops = 1;
+  double timeout_s = 10.0;
+  app.add_option("--loops", loops, "times around the circuit")->check(CLI::Range(1, 100));
+  app.add_option("--timeout", timeout_s, "seconds to wait for a pose and the acknowledgement");
+  sim::SimParams sim_params;
+  params::Binder binder(app);
+  binder.bind("sim", sim_params);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (!binder.apply()) return 0;
+    const sim::Maze maze = sim::Maze::generate(sim_params.maze);
+    std::vector<Point2> waypoints;
+    for (int k = 0; k < loops; ++k) {
+      const auto c = maze.circuit();
+      waypoints.insert(waypoints.end(), c.begin() + 1, c.end());
+    }
+    LcmBus bus(resolve_lcm_url(url));
+    return motion::publish_path_until_acknowledged(
+        bus, [&](const Pose2D& start) { return motion::waypoint_path(start, waypoints); }, timeout_s);
+  } catch (const std::exception& e) {
+    spdlog::error("drive_maze: {}", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,24 @@
+// drive_square: sends the robot N times around a 1 m square (counter-clockwise) from where it is.
+#include "common/cli.hpp"
+#include "drive_path_common.hpp"
+
+int main(int argc, char** argv) {
+  using namespace botlab;
+  CLI::App app{"drive_square: publish an N-loop square path on CONTROLLER_PATH"};
+  std::string url;
+  add_lcm_url_option(app, url);
+  int loops = 4;
+  double side = 1.0, timeout_s = 10.0;
+  app.add_option("--loops", loops, "times around the square")->check(CLI::Range(1, 1000));
+  app.add_option("--side", side, "side length (m)")->check(CLI::Range(0.05, 100.0));
+  app.add_option("--timeout", timeout_s, "seconds to wait for a pose and the acknowledgement");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    LcmBus bus(resolve_lcm_url(url));
+    return motion::publish_path_until_acknowledged(
+        bus, [&](const Pose2D& start) { return motion::square_path(start, side, loops); }, timeout_s);
+  } catch (const std::exception& e) {
+    spdlog::error("drive_square: {}", e.what());
+    return 1;
+  }
+}

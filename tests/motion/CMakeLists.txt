@@ -1,0 +1,1 @@
+botlab_add_test(motion_controller_test SOURCES carrot_controller_test.cpp motion_node_test.cpp DEPS botlab_motion LABEL unit)

@@ -7,3 +7,8 @@ botlab_library(botlab_sim_world
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
 
 botlab_executable(sim_world_tool SOURCES apps/world_tool_main.cpp DEPS botlab_sim_world)
+
+botlab_library(botlab_sim
+  SOURCES robot.cpp sim_core.cpp offline.cpp
+  PUBLIC_DEPS botlab_sim_world botlab_motion
+  INCLUDE_ROOT ${PROJECT_SOURCE_DIR})

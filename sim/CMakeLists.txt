@@ -2,13 +2,17 @@
 # robot and the deterministic offline engine with its real-time (pty) wrapper.
 botlab_library(botlab_sim_world
   SOURCES world.cpp maze.cpp lidar.cpp
-  PUBLIC_DEPS botlab_common
+  PUBLIC_DEPS botlab_common botlab_plant
   PRIVATE_DEPS botlab_viz
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
 
 botlab_executable(sim_world_tool SOURCES apps/world_tool_main.cpp DEPS botlab_sim_world)
 
 botlab_library(botlab_sim
-  SOURCES robot.cpp sim_core.cpp offline.cpp
-  PUBLIC_DEPS botlab_sim_world botlab_motion
+  SOURCES robot.cpp sim_core.cpp offline.cpp firmware_robot.cpp scenarios.cpp
+  PUBLIC_DEPS botlab_sim_world botlab_motion botlab_firmware botlab_plant
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
+
+botlab_executable(make_logs SOURCES apps/make_logs_main.cpp DEPS botlab_sim)
+target_compile_definitions(make_logs PRIVATE BOTLAB_SHARED_DIR_DEFAULT="${BOTLAB_SHARED_DIR}")
+botlab_executable(sim_log_plot SOURCES apps/log_plot_main.cpp DEPS botlab_viz)

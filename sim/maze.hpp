@@ -12,10 +12,10 @@
 namespace botlab::sim {
 
 struct MazeParams {
-  int columns = 6;
+  int columns = 7;
   int rows = 5;
   double tile_size = 0.61;     // m (two-foot course tiles)
-  int extra_openings = 4;      // walls removed beyond the spanning tree
+  int extra_openings = 8;      // walls removed beyond the spanning tree
   int obstacles = 4;           // free-standing square posts at wall-free interior tile corners
   double obstacle_size = 0.10; // m, side of a post
   int64_t seed = 1;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "firmware/plant/plant.hpp"
 #include "sim/maze.hpp"
 
 namespace botlab::sim {
@@ -11,6 +12,7 @@ namespace botlab::sim {
 struct SimParams {
   std::string world = "maze";  // "maze" = generated from sim.maze, else a .map or .world file
   MazeParams maze;
+  plant::PlantParams plant;    // motors, wheels, encoders, IMU (firmware/plant)
   double start_x = 0.0;        // m, world frame (odometry starts at 0 here)
   double start_y = 0.0;
   double start_theta = 0.0;    // rad
@@ -24,6 +26,7 @@ struct SimParams {
   void visit(V& v) {
     v("world", world, "'maze' (generated from sim.maze) or a .map / .world file");
     v.section("maze", maze);
+    v.section("plant", plant);
     v("start_x", start_x, "robot start x (m)");
     v("start_y", start_y, "robot start y (m)");
     v("start_theta", start_theta, "robot start heading (rad)");

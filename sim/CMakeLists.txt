@@ -9,10 +9,12 @@ botlab_library(botlab_sim_world
 botlab_executable(sim_world_tool SOURCES apps/world_tool_main.cpp DEPS botlab_sim_world)
 
 botlab_library(botlab_sim
-  SOURCES robot.cpp sim_core.cpp offline.cpp firmware_robot.cpp scenarios.cpp
+  SOURCES robot.cpp sim_core.cpp offline.cpp firmware_robot.cpp scenarios.cpp square_figures.cpp
   PUBLIC_DEPS botlab_sim_world botlab_motion botlab_firmware botlab_plant
+  PRIVATE_DEPS botlab_viz
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
 
 botlab_executable(make_logs SOURCES apps/make_logs_main.cpp DEPS botlab_sim)
 target_compile_definitions(make_logs PRIVATE BOTLAB_SHARED_DIR_DEFAULT="${BOTLAB_SHARED_DIR}")
 botlab_executable(sim_log_plot SOURCES apps/log_plot_main.cpp DEPS botlab_viz)
+botlab_executable(square_figures SOURCES apps/square_figures_main.cpp DEPS botlab_sim)

@@ -1,7 +1,7 @@
 # The simulator: worlds (grid, vector, generated mazes), the RPLidar A1 model, the simulated
 # robot and the deterministic offline engine with its real-time (pty) wrapper.
 botlab_library(botlab_sim_world
-  SOURCES world.cpp maze.cpp lidar.cpp
+  SOURCES world.cpp maze.cpp lidar.cpp sim_params.cpp
   PUBLIC_DEPS botlab_common botlab_plant
   PRIVATE_DEPS botlab_viz
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
@@ -9,7 +9,7 @@ botlab_library(botlab_sim_world
 botlab_executable(sim_world_tool SOURCES apps/world_tool_main.cpp DEPS botlab_sim_world)
 
 botlab_library(botlab_sim
-  SOURCES robot.cpp sim_core.cpp offline.cpp firmware_robot.cpp scenarios.cpp square_figures.cpp
+  SOURCES robot.cpp sim_core.cpp offline.cpp firmware_robot.cpp scenarios.cpp square_figures.cpp pty.cpp
   PUBLIC_DEPS botlab_sim_world botlab_motion botlab_firmware botlab_plant
   PRIVATE_DEPS botlab_viz
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
@@ -18,3 +18,4 @@ botlab_executable(make_logs SOURCES apps/make_logs_main.cpp DEPS botlab_sim)
 target_compile_definitions(make_logs PRIVATE BOTLAB_SHARED_DIR_DEFAULT="${BOTLAB_SHARED_DIR}")
 botlab_executable(sim_log_plot SOURCES apps/log_plot_main.cpp DEPS botlab_viz)
 botlab_executable(square_figures SOURCES apps/square_figures_main.cpp DEPS botlab_sim)
+botlab_executable(mbot_sim SOURCES apps/sim_main.cpp DEPS botlab_sim botlab_firmware_link)

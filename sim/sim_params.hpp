@@ -6,6 +6,7 @@
 
 #include "firmware/plant/plant.hpp"
 #include "sim/maze.hpp"
+#include "sim/world.hpp"
 
 namespace botlab::sim {
 
@@ -37,5 +38,9 @@ struct SimParams {
     v("seed", seed, "robot noise seed");
   }
 };
+
+/// The world sim.world names: the maze generated from sim.maze, or a .map / .world file.
+/// Throws WorldError.
+World world_from_params(const SimParams& params);
 
 }  // namespace botlab::sim

@@ -1,0 +1,99 @@
+// mbot_sim: the simulated MBot in real time, robot side exactly as on the robot. The emulated
+// Pico (the firmware library driving the plant, 220 Hz) sits behind a pseudo-terminal that
+// mbot_lcm_serial opens as its --device; the simulator itself publishes what the robot's other
+// drivers would: LIDAR (the RPLidar A1 model) and TRUE_POSE. Processes above the bridge cannot
+// tell it from the robot. The same SimCore runs the offline mode (make_logs).
+#include <atomic>
+#include <csignal>
+#include <spdlog/spdlog.h>
+#include <thread>
+
+#include "common/channels.hpp"
+#include "common/cli.hpp"
+#include "common/lcm_bus.hpp"
+#include "common/params.hpp"
+#include "common/robot_model.hpp"
+#include "common/time.hpp"
+#include "firmware/control/calibration.hpp"
+#include "firmware/protocol/firmware_link.hpp"
+#include "sim/firmware_robot.hpp"
+#include "sim/pty.hpp"
+#include "sim/sim_core.hpp"
+#include "sim/sim_params.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace botlab;
+  CLI::App app{"mbot_sim: real-time simulated MBot (emulated Pico on a pty, LIDAR and TRUE_POSE on LCM)"};
+  std::string url, link_path;
+  double duration_s = 0.0;
+  add_lcm_url_option(app, url);
+  app.add_option("--pty-link", link_path, "also make this path a symlink to the Pico's pty (e.g. /tmp/mbot_lcm)");
+  app.add_option("--duration", duration_s, "stop after this many simulated seconds (0 = until SIGINT/SIGTERM)");
+  sim::SimParams sim_params;
+  sim::LidarParams lidar_params;
+  params::Binder binder(app);
+  binder.bind("sim", sim_params, "sim.");
+  binder.bind("lidar", lidar_params, "lidar.");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (!binder.apply()) return 0;
+  } catch (const params::ParamError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    LcmBus bus(resolve_lcm_url(url));
+    sim::World world = sim::world_from_params(sim_params);
+    const Pose2D start{sim_params.start_x, sim_params.start_y, sim_params.start_theta};
+    auto robot = std::make_unique<sim::FirmwareRobot>(sim_params.plant, firmware::FirmwareParams{},
+                                                      firmware::table2_calibration(), start,
+                                                      static_cast<uint64_t>(sim_params.seed));
+    sim::FirmwareRobot* pico = robot.get();
+    protocol::FirmwareLink link(pico->firmware());
+    // Real time: the clock starts now and each step waits for the wall clock to catch up.
+    sim_params.start_utime = now_utime();
+    const RobotModel& model = default_robot_model();
+    sim::SimCore core(sim_params, lidar_params, std::move(world), std::move(robot), model.lidar_mount,
+                      model.footprint_radius);
+    sim::PseudoTerminal pty(link_path);
+    fmt::print("mbot_sim: Pico on {}{}\n", pty.slave_path(), link_path.empty() ? "" : " (" + link_path + ")");
+    std::fflush(stdout);
+
+    const int64_t mono_start = monotonic_us();
+    uint8_t rx[4096];
+    uint8_t tx[protocol::FirmwareLink::kMaxTelemetryBytes];
+    int64_t late_steps = 0;
+    while (!g_stop) {
+      if (duration_s > 0.0 && static_cast<double>(core.now() - sim_params.start_utime) >= duration_s * 1e6) break;
+      const int64_t due = mono_start + (core.next_time() - sim_params.start_utime);
+      const int64_t wait = due - monotonic_us();
+      if (wait > 0) {
+        std::this_thread::sleep_for(std::chrono::microseconds(wait));
+      } else if (wait < -20000) {
+        ++late_steps;  // more than 20 ms behind the wall clock
+      }
+      for (std::size_t n; (n = pty.read_some(rx, sizeof rx)) > 0;) link.receive(rx, n);
+      const sim::StepOutput out = core.step();
+      const std::size_t n = link.encode_telemetry(tx, sizeof tx);
+      if (n > 0) pty.write_all(tx, n);
+      for (const auto& scan : out.scans) bus.publish(channels::kLidar, scan);
+      if (out.true_pose) bus.publish(channels::kTruePose, *out.true_pose);
+    }
+    const auto& d = link.decoder_stats();
+    spdlog::info("mbot_sim: {:.1f} s simulated, {} steps late, {} collisions; from host: {} frames ok, {} dropped, "
+                 "{} garbage bytes; to host: {} bytes dropped (no reader)",
+                 static_cast<double>(core.now() - sim_params.start_utime) * 1e-6, late_steps, core.collisions(),
+                 d.frames_ok, d.frames_dropped(), d.bytes_discarded, pty.bytes_dropped());
+  } catch (const std::exception& e) {
+    spdlog::error("mbot_sim: {}", e.what());
+    return 1;
+  }
+  return 0;
+}

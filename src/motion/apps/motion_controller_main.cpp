@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
         continue;
       }
       const int wait_ms = static_cast<int>((next_tick - now_mono + 999) / 1000);
-      if (bus.handle_timeout(wait_ms) < 0) {
+      if (bus.handle_timeout(wait_ms) < 0 && !g_stop) {
         spdlog::error("LCM handle failed");
         return 1;
       }

@@ -26,7 +26,7 @@ sim:
     right_itrcpt_pos: 0.071
     right_slope_neg: 0.067
     right_itrcpt_neg: -0.07
-    motor_time_constant: 0.03
+    motor_time_constant: 0.025
     left_motor_wiring: 1
     right_motor_wiring: 1
     left_encoder_wiring: 1

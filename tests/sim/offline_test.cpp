@@ -61,11 +61,13 @@ TEST(Offline, CommittedLogsRegenerateIdentically) {
     const auto want = read_log(committed, &truncated);
     EXPECT_FALSE(truncated);
     const auto got = read_log(fresh);
-    ASSERT_EQ(got.size(), want.size()) << name;
+    ASSERT_EQ(got.size(), want.size()) << name << ": the simulation changed; run logs/regenerate.sh";
     for (size_t i = 0; i < got.size(); ++i) {
       ASSERT_EQ(got[i].channel, want[i].channel) << name << " event " << i;
       ASSERT_EQ(got[i].timestamp, want[i].timestamp) << name << " event " << i;
-      ASSERT_EQ(got[i].data, want[i].data) << name << " event " << i << " on " << got[i].channel;
+      ASSERT_EQ(got[i].data, want[i].data) << name << " event " << i << " on " << got[i].channel
+                                           << ": the simulation changed (firmware, plant, lidar or controller);"
+                                              " regenerate the logs with logs/regenerate.sh and commit them";
     }
     EXPECT_LT(std::filesystem::file_size(committed), 10'000'000u) << name;
     std::filesystem::remove(fresh);

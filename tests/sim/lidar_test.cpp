@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <numbers>
 
 #include "sim/lidar.hpp"
@@ -53,6 +54,7 @@ TEST(Lidar, StaticRobotSeesRoomWallsAtComputedRanges) {
   const World vector_room = parse_world_text("box 0 0 4 4\n");
   const World grid_room = room_grid();
   for (const World* w : {&vector_room, &grid_room}) {
+    double worst = 0.0;
     LidarSim lidar(exact(), Pose2D{}, kT0);
     const Pose2D robot{0.3, -0.7, 0.4};
     const auto scans = run(lidar, *w, [&](int64_t) { return robot; }, 1.0);
@@ -76,8 +78,11 @@ TEST(Lidar, StaticRobotSeesRoomWallsAtComputedRanges) {
         EXPECT_LT(s.thetas[i], 2 * std::numbers::pi);
         const double expected = room_range(robot.x, robot.y, robot.theta + s.thetas[i], 2.0);
         EXPECT_NEAR(s.ranges[i], expected, 2e-5 * expected + 1e-5) << "ray " << i;
+        worst = std::max(worst, std::abs(s.ranges[i] - expected));
       }
     }
+    std::cout << (w->is_grid() ? "grid" : "vector") << " room: " << scans.size() << " scans, largest range error "
+              << worst << " m\n";
   }
 }
 
@@ -104,6 +109,7 @@ TEST(Lidar, MovingRobotCastsEachRayFromItsOwnPose) {
   }
   // The motion within a revolution matters: ranges differ from a scan taken at one pose.
   EXPECT_GT(worst_skew, 0.1);
+  std::cout << "moving robot: largest difference to a scan from the scan-start pose " << worst_skew << " m\n";
 }
 
 TEST(Lidar, MountOffsetIsApplied) {
@@ -147,6 +153,8 @@ TEST(Lidar, NoiseQuantisationDropoutsAndLimits) {
   EXPECT_NEAR(static_cast<double>(zeros) / total, 0.05, 0.01);
   EXPECT_NEAR(sum / n, 0.0, 0.05) << "noise is unbiased";
   EXPECT_NEAR(std::sqrt(sum2 / n), 1.0, 0.05) << "noise has the configured spread";
+  std::cout << "noise: " << n << " returns, drop-out fraction " << static_cast<double>(zeros) / total
+            << ", normalised error mean " << sum / n << " rms " << std::sqrt(sum2 / n) << "\n";
 
   // Too close and too far read 0.
   LidarSim near_lidar(exact(), Pose2D{}, kT0);

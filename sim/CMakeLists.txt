@@ -19,3 +19,4 @@ target_compile_definitions(make_logs PRIVATE BOTLAB_SHARED_DIR_DEFAULT="${BOTLAB
 botlab_executable(sim_log_plot SOURCES apps/log_plot_main.cpp DEPS botlab_viz)
 botlab_executable(square_figures SOURCES apps/square_figures_main.cpp DEPS botlab_sim)
 botlab_executable(mbot_sim SOURCES apps/sim_main.cpp DEPS botlab_sim botlab_firmware_link)
+botlab_executable(sim_offline SOURCES apps/offline_main.cpp DEPS botlab_sim)

@@ -4,3 +4,4 @@ botlab_add_test(sim_offline_test SOURCES offline_test.cpp DEPS botlab_sim LABEL 
 botlab_add_test(sim_realtime_test SOURCES realtime_test.cpp DEPS botlab_common botlab_serial_protocol LABEL integration TIMEOUT 60)
 botlab_add_benchmark(sim_bench SOURCES sim_bench.cpp DEPS botlab_sim)
 botlab_add_test(sim_robot_chain_test SOURCES robot_chain_test.cpp DEPS botlab_common LABEL integration TIMEOUT 90)
+botlab_add_test(sim_tools_test SOURCES tools_test.cpp DEPS botlab_common LABEL integration TIMEOUT 120)

@@ -1,0 +1,142 @@
+#pragma once
+// Frontier exploration as a state machine (report II.E.1, REFERENCE.md §5), without I/O: the
+// process feeds it the latest map, pose and path confirmations and publishes what it returns.
+//
+// INITIALIZING until the first map and pose (the first pose is home). EXPLORING_MAP: pick the
+// frontier whose centroid is nearest the robot, plan to its target cell, send the path (re-sent
+// every resend_period_s until the controller confirms it), drive until the pose is within
+// target_tolerance of the target, scan for scan_time_s, repeat. The path is re-planned when a new
+// map makes its remaining part invalid. A frontier whose target lies within revisit_radius of a
+// target already scanned is exhausted (it cannot be seen better from reachable space). When no
+// frontier is left (or all are exhausted): RETURNING_HOME until within home_tolerance of home,
+// then COMPLETED. FAILED, with the reason, when frontiers remain but none can be reached (or home
+// cannot be reached). Each state that finishes publishes its STATUS_COMPLETE.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/occupancy_grid.hpp"
+#include "common/pose2d.hpp"
+#include "planning/astar.hpp"
+#include "planning/frontiers.hpp"
+
+namespace botlab::planning {
+
+/// Section `exploration` of config/botlab.yaml.
+struct ExplorationParams {
+  double scan_time_s = 10.0;           // pause at each target to scan
+  double target_tolerance = 0.1;       // m, a frontier target counts as reached within this
+  double home_tolerance = 0.05;        // m, home counts as reached within this
+  double resend_period_s = 1.0;        // re-send an unconfirmed path this often
+  double status_period_s = 1.0;        // EXPLORATION_STATUS this often (and on every change)
+  int min_frontier_cells = 4;          // smaller frontier clusters are ignored
+  double max_target_to_frontier = 1.0;  // m; a frontier whose nearest reachable cell is farther is unreachable
+  double revisit_radius = 0.25;        // m; a frontier whose target is this near a scanned target is exhausted
+  double drive_timeout_s = 120.0;      // give up a target (re-plan home) after driving this long
+  int max_home_attempts = 5;           // re-plans home (timeouts) before FAILED
+
+  template <class V>
+  void visit(V& v) {
+    v("scan_time_s", scan_time_s, "s to pause and scan at each frontier target");
+    v("target_tolerance", target_tolerance, "m; a frontier target is reached within this distance");
+    v("home_tolerance", home_tolerance, "m; home is reached within this distance");
+    v("resend_period_s", resend_period_s, "s between re-sends of a path not yet confirmed on MSG_CONFIRM");
+    v("status_period_s", status_period_s, "s between EXPLORATION_STATUS messages");
+    v("min_frontier_cells", min_frontier_cells, "frontier clusters with fewer cells are ignored");
+    v("max_target_to_frontier", max_target_to_frontier,
+      "m; frontiers farther than this from any reachable cell are unreachable");
+    v("revisit_radius", revisit_radius, "m; frontiers whose target is this near a scanned target are exhausted");
+    v("drive_timeout_s", drive_timeout_s, "s of driving after which a target is given up (home: re-planned)");
+    v("max_home_attempts", max_home_attempts, "plans home tried before FAILED");
+  }
+};
+
+enum class ExplorationState : int8_t {
+  kInitializing = 0,
+  kExploringMap = 1,
+  kReturningHome = 2,
+  kCompleted = 3,
+  kFailed = 4,
+};
+enum class ExplorationStatusCode : int8_t { kInProgress = 0, kComplete = 1, kFailed = 2 };
+const char* to_string(ExplorationState state);
+
+struct ExplorationInput {
+  int64_t now_us = 0;
+  const OccupancyGrid* map = nullptr;   // a map received since the last update, else nullptr
+  std::optional<Pose2D> pose;           // the latest pose, if a new one arrived
+  std::vector<int64_t> confirmations;   // creation_time of each CONTROLLER_PATH confirmation received
+};
+
+struct ExplorationPath {
+  int64_t utime = 0;  // creation time: the controller confirms with this
+  std::vector<Pose2D> poses;
+};
+
+struct ExplorationStatusUpdate {
+  int64_t utime = 0;
+  ExplorationState state = ExplorationState::kInitializing;
+  ExplorationStatusCode status = ExplorationStatusCode::kInProgress;
+};
+
+struct ExplorationOutput {
+  std::optional<ExplorationPath> path;  // publish on CONTROLLER_PATH (new or re-sent)
+  std::vector<ExplorationStatusUpdate> statuses;
+  std::vector<std::string> log;          // what happened, for the process to print
+};
+
+class ExplorationStateMachine {
+ public:
+  ExplorationStateMachine(ExplorationParams params = {}, SearchParams search = {});
+
+  ExplorationOutput update(const ExplorationInput& input);
+
+  ExplorationState state() const { return state_; }
+  bool finished() const { return state_ == ExplorationState::kCompleted || state_ == ExplorationState::kFailed; }
+  const std::string& failure_reason() const { return failure_reason_; }
+  std::optional<Pose2D> home() const { return home_; }
+  /// The path being followed (empty if none).
+  const ExplorationPath& current_path() const { return path_; }
+  bool path_confirmed() const { return confirmed_; }
+  int targets_visited() const { return static_cast<int>(visited_.size()); }
+  int64_t dropped_poses() const { return dropped_poses_; }
+  const std::vector<Frontier>& last_frontiers() const { return frontiers_; }
+
+ private:
+  enum class Phase { kSelect, kDriving, kScanning };
+
+  void enter(ExplorationState next, ExplorationOutput& out, int64_t now);
+  void fail(const std::string& reason, ExplorationOutput& out, int64_t now);
+  void step_exploring(ExplorationOutput& out, int64_t now, bool map_changed);
+  void step_returning(ExplorationOutput& out, int64_t now, bool map_changed);
+  void select_target(ExplorationOutput& out, int64_t now);
+  bool plan_and_send(const Pose2D& goal, ExplorationOutput& out, int64_t now, std::string* reason);
+  bool remaining_path_valid() const;
+  void emit(ExplorationOutput& out, int64_t now, ExplorationStatusCode code);
+
+  ExplorationParams params_;
+  AStarPlanner planner_;
+  OccupancyGrid map_;
+  bool have_map_ = false;
+  std::optional<Pose2D> pose_;
+  std::optional<Pose2D> home_;
+  ExplorationState state_ = ExplorationState::kInitializing;
+  Phase phase_ = Phase::kSelect;
+  Pose2D target_;
+  ExplorationPath path_;
+  bool path_active_ = false;
+  bool confirmed_ = false;
+  int64_t last_send_us_ = 0;
+  int64_t drive_start_us_ = 0;
+  int64_t scan_until_us_ = 0;
+  int64_t last_status_us_ = 0;
+  bool status_sent_ = false;
+  int home_attempts_ = 0;
+  int64_t dropped_poses_ = 0;
+  std::vector<Point2> visited_;  // targets scanned (or given up)
+  std::vector<Frontier> frontiers_;
+  std::string failure_reason_;
+};
+
+}  // namespace botlab::planning

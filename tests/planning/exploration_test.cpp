@@ -1,0 +1,259 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <deque>
+
+#include "common/raycast.hpp"
+#include "common/time.hpp"
+#include "planning/exploration.hpp"
+#include "planning/obstacle_distance_grid.hpp"
+#include "test_grids.hpp"
+
+using namespace botlab;
+using namespace botlab::planning;
+using botlab::planning::test_grids::grid_from_rows;
+
+namespace {
+
+constexpr int64_t kSecond = 1'000'000;
+
+ExplorationInput input_at(int64_t t, const OccupancyGrid* map = nullptr, std::optional<Pose2D> pose = std::nullopt) {
+  ExplorationInput in;
+  in.now_us = t;
+  in.map = map;
+  in.pose = pose;
+  return in;
+}
+
+bool has_status(const ExplorationOutput& out, ExplorationState s, ExplorationStatusCode c) {
+  for (const auto& u : out.statuses) {
+    if (u.state == s && u.status == c) return true;
+  }
+  return false;
+}
+
+// A 5 m x 4 m world at 0.05 m: outer walls, three rooms joined by 0.6 m doorways, a pillar.
+OccupancyGrid make_world() {
+  OccupancyGrid w(100, 80, 0.05, 0.0, 0.0, -100);
+  const auto wall = [&](int x0, int y0, int x1, int y1) {
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) w(x, y) = 100;
+  };
+  wall(0, 0, 99, 1);
+  wall(0, 78, 99, 79);
+  wall(0, 0, 1, 79);
+  wall(98, 0, 99, 79);
+  wall(40, 0, 41, 50);   // wall between room A and B, doorway y 51..62
+  wall(40, 63, 41, 79);
+  wall(42, 40, 70, 41);  // B split into B (south) and C (north), doorway x 71..82
+  wall(83, 40, 97, 41);
+  wall(18, 18, 23, 23);  // pillar in room A
+  return w;
+}
+
+// Reveals the map by ray casting from the robot in the world (free along each ray, the hit cell occupied).
+void reveal(const OccupancyGrid& world, OccupancyGrid& map, const Pose2D& robot, double max_range = 3.0,
+            int rays = 180) {
+  for (int i = 0; i < rays; ++i) {
+    const double a = 2.0 * M_PI * i / rays;
+    const RayHit hit = cast_ray(world, robot.x, robot.y, a, max_range);
+    const double step = 0.25 * world.meters_per_cell();
+    for (double t = 0.0; t < hit.range - 1e-6; t += step) {
+      const Cell c = map.world_to_cell(robot.x + t * std::cos(a), robot.y + t * std::sin(a));
+      if (map.in_bounds(c) && map(c.x, c.y) <= 0) map(c.x, c.y) = -100;
+    }
+    if (hit.hit && map.in_bounds(hit.cell)) map(hit.cell.x, hit.cell.y) = 100;
+  }
+}
+
+// Follows a path kinematically at `speed`.
+struct KinematicRobot {
+  Pose2D pose;
+  std::deque<Pose2D> waypoints;
+  void follow(const std::vector<Pose2D>& path) {
+    waypoints.assign(path.begin() + 1, path.end());  // path[0] is where the robot is
+  }
+  void step(double dt, double speed) {
+    double budget = speed * dt;
+    while (budget > 0 && !waypoints.empty()) {
+      const Pose2D& w = waypoints.front();
+      const double d = distance(pose, w);
+      if (d <= budget) {
+        pose = {w.x, w.y, w.theta};
+        budget -= d;
+        waypoints.pop_front();
+      } else {
+        pose.theta = std::atan2(w.y - pose.y, w.x - pose.x);
+        pose.x += budget * std::cos(pose.theta);
+        pose.y += budget * std::sin(pose.theta);
+        budget = 0;
+      }
+    }
+  }
+};
+
+}  // namespace
+
+TEST(ExplorationStateMachine, StaysInitializingUntilMapAndPose) {
+  ExplorationStateMachine m;
+  ExplorationOutput out = m.update(input_at(0));
+  EXPECT_EQ(m.state(), ExplorationState::kInitializing);
+  EXPECT_TRUE(has_status(out, ExplorationState::kInitializing, ExplorationStatusCode::kInProgress));
+  out = m.update(input_at(kSecond, nullptr, Pose2D{0.5, 0.5, 0}));
+  EXPECT_EQ(m.state(), ExplorationState::kInitializing);
+  // NaN poses are dropped, not taken as home.
+  ExplorationStateMachine m2;
+  const OccupancyGrid g = grid_from_rows({"#####", "#...#", "#...#", "#...#", "#####"}, 0.1);
+  m2.update(input_at(0, &g, Pose2D{std::nan(""), 0.25, 0}));
+  EXPECT_EQ(m2.state(), ExplorationState::kInitializing);
+  EXPECT_EQ(m2.dropped_poses(), 1);
+}
+
+TEST(ExplorationStateMachine, KnownMapAtHomeCompletesAtOnceWithEveryStatus) {
+  const OccupancyGrid g = grid_from_rows({"#######", "#.....#", "#.....#", "#.....#", "#.....#", "#.....#", "#######"}, 0.1);
+  ExplorationStateMachine m;
+  const ExplorationOutput out = m.update(input_at(0, &g, Pose2D{0.35, 0.35, 0}));
+  EXPECT_EQ(m.state(), ExplorationState::kCompleted);
+  EXPECT_TRUE(has_status(out, ExplorationState::kInitializing, ExplorationStatusCode::kComplete));
+  EXPECT_TRUE(has_status(out, ExplorationState::kExploringMap, ExplorationStatusCode::kComplete));
+  EXPECT_TRUE(has_status(out, ExplorationState::kReturningHome, ExplorationStatusCode::kComplete));
+  EXPECT_TRUE(has_status(out, ExplorationState::kCompleted, ExplorationStatusCode::kComplete));
+  EXPECT_FALSE(out.path.has_value());
+}
+
+TEST(ExplorationStateMachine, FailsWithAReasonWhenNoFrontierIsReachable) {
+  // The only unknown space lies past a corridor too narrow for the robot.
+  std::vector<std::string> rows(21, std::string(60, '#'));
+  for (int r = 1; r < 20; ++r)
+    for (int x = 1; x < 20; ++x) rows[static_cast<size_t>(r)][static_cast<size_t>(x)] = '.';
+  for (int x = 20; x < 59; ++x) rows[10][static_cast<size_t>(x)] = '.';
+  for (int r = 8; r <= 12; ++r) {  // a small unreachable room at its end, open to unknown space
+    for (int x = 50; x < 59; ++x) rows[static_cast<size_t>(r)][static_cast<size_t>(x)] = '.';
+    rows[static_cast<size_t>(r)][59] = '?';
+  }
+  const OccupancyGrid g = grid_from_rows(rows);
+  ExplorationStateMachine m;
+  const ExplorationOutput out = m.update(input_at(0, &g, Pose2D{0.5, 0.5, 0}));
+  EXPECT_EQ(m.state(), ExplorationState::kFailed);
+  EXPECT_NE(m.failure_reason().find("none is reachable"), std::string::npos) << m.failure_reason();
+  EXPECT_TRUE(has_status(out, ExplorationState::kFailed, ExplorationStatusCode::kFailed));
+}
+
+TEST(ExplorationStateMachine, ResendsUntilConfirmedAndReplansWhenTheMapBlocksThePath) {
+  // A room whose east end is unknown; the frontier target lies at the far end.
+  std::vector<std::string> rows(24, std::string(80, '.'));
+  rows.front() = rows.back() = std::string(80, '#');
+  for (auto& r : rows) {
+    r[0] = '#';
+    for (int x = 70; x < 80; ++x) r[static_cast<size_t>(x)] = '?';
+  }
+  OccupancyGrid g = grid_from_rows(rows);
+  ExplorationParams params;
+  params.resend_period_s = 0.5;
+  ExplorationStateMachine m(params);
+  const Pose2D start{0.5, 0.575, 0};
+  ExplorationOutput out = m.update(input_at(0, &g, start));
+  ASSERT_EQ(m.state(), ExplorationState::kExploringMap);
+  ASSERT_TRUE(out.path.has_value());
+  const int64_t first = out.path->utime;
+  EXPECT_EQ(out.path->poses.front().x, start.x);
+  // Not confirmed: re-sent every 0.5 s with the same creation time.
+  out = m.update(input_at(kSecond / 4, nullptr, start));
+  EXPECT_FALSE(out.path.has_value());
+  out = m.update(input_at(kSecond / 2, nullptr, start));
+  ASSERT_TRUE(out.path.has_value());
+  EXPECT_EQ(out.path->utime, first);
+  ExplorationInput confirm = input_at(kSecond * 6 / 10, nullptr, start);
+  confirm.confirmations = {first - 1, first};
+  m.update(confirm);
+  EXPECT_TRUE(m.path_confirmed());
+  out = m.update(input_at(2 * kSecond, nullptr, start));
+  EXPECT_FALSE(out.path.has_value());
+  // A wall appears across the straight path, leaving a gap at the top: re-planned around it.
+  for (int y = 1; y < 17; ++y) g(35, y) = 100;
+  out = m.update(input_at(3 * kSecond, &g, start));
+  ASSERT_TRUE(out.path.has_value());
+  EXPECT_GT(out.path->utime, first);
+  EXPECT_GT(out.path->poses.size(), 2u);
+  EXPECT_FALSE(m.path_confirmed());
+}
+
+TEST(ExplorationClosedLoop, KinematicRobotExploresTheWorldAndReturnsHome) {
+  const OccupancyGrid world = make_world();
+  OccupancyGrid map(world.width(), world.height(), world.meters_per_cell(), world.origin_x(), world.origin_y(), 0);
+  ExplorationParams params;
+  params.scan_time_s = 1.0;
+  ExplorationStateMachine machine(params);
+  KinematicRobot robot{{0.6, 0.6, 0.0}, {}};
+  const Pose2D home = robot.pose;
+  const ObstacleDistanceGrid world_clearance(world, false);
+  const double dt = 0.1, speed = 0.4;
+  std::vector<ExplorationState> states = {machine.state()};
+  std::vector<ExplorationState> completed;
+  int64_t last_path = -1;
+  int paths = 0, resends = 0;
+  double min_clearance = 1e9;
+  std::vector<int64_t> confirmations;
+  int64_t t = 0;
+  for (int step = 0; step < 40000 && !machine.finished(); ++step, t += static_cast<int64_t>(dt * kSecond)) {
+    reveal(world, map, robot.pose);
+    const bool publish_map = step % 10 == 0;  // SLAM_MAP at 1 Hz
+    ExplorationInput in = input_at(t, publish_map ? &map : nullptr, robot.pose);
+    in.confirmations = confirmations;
+    confirmations.clear();
+    const ExplorationOutput out = machine.update(in);
+    for (const auto& s : out.statuses) {
+      if (s.state != states.back()) states.push_back(s.state);
+      if (s.status == ExplorationStatusCode::kComplete &&
+          (completed.empty() || completed.back() != s.state)) completed.push_back(s.state);
+    }
+    if (out.path) {
+      EXPECT_NEAR(out.path->poses.front().x, robot.pose.x, 1e-9);
+      if (out.path->utime != last_path) {
+        // The controller misses the first copy of every path; it takes the re-sent one.
+        last_path = out.path->utime;
+        ++paths;
+      } else {
+        ++resends;
+        robot.follow(out.path->poses);
+        confirmations.push_back(out.path->utime);
+      }
+    }
+    robot.step(dt, speed);
+    const Cell c = world.world_to_cell(robot.pose.x, robot.pose.y);
+    min_clearance = std::min(min_clearance, world_clearance.distance(c.x, c.y));
+  }
+  ASSERT_EQ(machine.state(), ExplorationState::kCompleted) << machine.failure_reason();
+  const std::vector<ExplorationState> expected = {ExplorationState::kInitializing, ExplorationState::kExploringMap,
+                                                  ExplorationState::kReturningHome, ExplorationState::kCompleted};
+  EXPECT_EQ(states, expected);
+  EXPECT_EQ(completed, expected);
+  EXPECT_LE(distance(robot.pose, home), 0.05);
+  EXPECT_GT(min_clearance, 0.1);
+  EXPECT_GE(resends, paths);
+  EXPECT_GE(machine.targets_visited(), 3);
+  // Explored share of the free space reachable from home.
+  std::vector<uint8_t> seen(static_cast<size_t>(world.num_cells()), 0);
+  std::deque<Cell> queue{world.world_to_cell(home.x, home.y)};
+  seen[world.index(queue.front().x, queue.front().y)] = 1;
+  int reachable = 0, explored = 0;
+  while (!queue.empty()) {
+    const Cell c = queue.front();
+    queue.pop_front();
+    ++reachable;
+    explored += map(c.x, c.y) != 0 ? 1 : 0;
+    const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (const auto& o : d) {
+      const Cell n{c.x + o[0], c.y + o[1]};
+      if (world.in_bounds(n) && world(n.x, n.y) < 0 && !seen[world.index(n.x, n.y)]) {
+        seen[world.index(n.x, n.y)] = 1;
+        queue.push_back(n);
+      }
+    }
+  }
+  const double share = static_cast<double>(explored) / reachable;
+  std::printf("explored %.1f %% of %d reachable free cells, %d targets, %d paths, home error %.3f m, %.0f s\n",
+              100.0 * share, reachable, machine.targets_visited(), paths, distance(robot.pose, home),
+              utime_to_seconds(t));
+  EXPECT_GE(share, 0.95);
+}

@@ -46,24 +46,35 @@ void GridSearch::set_grid(int width, int height, const std::vector<uint8_t>& tra
   }
 }
 
+namespace {
+// Heap order: smaller f first; ties go to the smaller h (the deeper node), which saves
+// expansions on open ground.
+inline bool before(int64_t af, float ah, int64_t bf, float bh) { return af < bf || (af == bf && ah < bh); }
+// f is ordered in fixed point (2^-32 units, error below 3e-10 per comparison) so that paths of
+// equal cost tie exactly whatever the rounding of their sums; ties then go deep (smaller h).
+inline int64_t fixed_f(double f) { return static_cast<int64_t>(f * 4294967296.0 + 0.5); }
+}  // namespace
+
+// The open list is a 4-ary heap: half the depth of a binary heap, and the four children of a
+// node share a cache line or two, which matters once the open list outgrows the L1 cache.
 void GridSearch::heap_push(const HeapEntry& e) {
-  // Sift up. Ties in f go to the smaller h (deeper node), which saves expansions on open ground.
   heap_.push_back(e);
+  HeapEntry* h = heap_.data();
   size_t i = heap_.size() - 1;
   while (i > 0) {
-    const size_t parent = (i - 1) / 2;
-    const HeapEntry& p = heap_[parent];
-    if (p.f < e.f || (p.f == e.f && p.h <= e.h)) {
+    const size_t parent = (i - 1) / 4;
+    if (!before(e.f, e.h, h[parent].f, h[parent].h)) {
       break;
     }
-    heap_[i] = p;
+    h[i] = h[parent];
     i = parent;
   }
-  heap_[i] = e;
+  h[i] = e;
 }
 
 GridSearch::HeapEntry GridSearch::heap_pop() {
-  const HeapEntry top = heap_[0];
+  HeapEntry* h = heap_.data();
+  const HeapEntry top = h[0];
   const HeapEntry last = heap_.back();
   heap_.pop_back();
   const size_t n = heap_.size();
@@ -72,25 +83,24 @@ GridSearch::HeapEntry GridSearch::heap_pop() {
   }
   size_t i = 0;
   while (true) {
-    size_t child = 2 * i + 1;
-    if (child >= n) {
+    const size_t first = 4 * i + 1;
+    if (first >= n) {
       break;
     }
-    if (child + 1 < n) {
-      const HeapEntry& a = heap_[child];
-      const HeapEntry& b = heap_[child + 1];
-      if (b.f < a.f || (b.f == a.f && b.h < a.h)) {
-        ++child;
+    size_t best = first;
+    const size_t end = std::min(first + 4, n);
+    for (size_t c = first + 1; c < end; ++c) {
+      if (before(h[c].f, h[c].h, h[best].f, h[best].h)) {
+        best = c;
       }
     }
-    const HeapEntry& c = heap_[child];
-    if (last.f < c.f || (last.f == c.f && last.h <= c.h)) {
+    if (!before(h[best].f, h[best].h, last.f, last.h)) {
       break;
     }
-    heap_[i] = c;
-    i = child;
+    h[i] = h[best];
+    i = best;
   }
-  heap_[i] = last;
+  h[i] = last;
   return top;
 }
 
@@ -117,11 +127,10 @@ GridSearchResult GridSearch::search(int start_x, int start_y, int goal_x, int go
   const uint32_t closed_gen = open_gen + 1;
 
   const int pw = pw_;
-  const auto h_of = [&](uint32_t idx) -> double {
-    const int x = static_cast<int>(idx % static_cast<uint32_t>(pw));
-    const int y = static_cast<int>(idx / static_cast<uint32_t>(pw));
-    const double dx = std::abs(x - (goal_x + 1));
-    const double dy = std::abs(y - (goal_y + 1));
+  const int gx = goal_x + 1, gy = goal_y + 1;  // padded coordinates
+  const auto h_of = [&](int x, int y) -> double {
+    const double dx = std::abs(x - gx);
+    const double dy = std::abs(y - gy);
     if (heuristic == Heuristic::kOctile) {
       return dx > dy ? dx + (kSqrt2 - 1.0) * dy : dy + (kSqrt2 - 1.0) * dx;
     }
@@ -129,11 +138,13 @@ GridSearchResult GridSearch::search(int start_x, int start_y, int goal_x, int go
   };
   // Neighbour offsets: cardinals E, W, N, S, then diagonals NE, NW, SE, SW.
   const int32_t off[8] = {1, -1, pw, -pw, pw + 1, pw - 1, -pw + 1, -pw - 1};
+  const int off_x[8] = {1, -1, 0, 0, 1, -1, 1, -1};
+  const int off_y[8] = {0, 0, 1, -1, 1, 1, -1, -1};
 
   heap_.clear();
   nodes_[start] = Node{0.0, start, open_gen};
-  const double h0 = h_of(start);
-  heap_push(HeapEntry{h0, static_cast<float>(h0), start});
+  const double h0 = h_of(start_x + 1, start_y + 1);
+  heap_push(HeapEntry{fixed_f(h0), static_cast<float>(h0), start});
   const uint8_t* pass = pass_.data();
   const double* extra = extra_.empty() ? nullptr : extra_.data();
   Node* nodes = nodes_.data();
@@ -153,6 +164,8 @@ GridSearchResult GridSearch::search(int start_x, int start_y, int goal_x, int go
     }
     ++result.expansions;
     const double g = cn.g;
+    const int cx = static_cast<int>(cur % static_cast<uint32_t>(pw));
+    const int cy = static_cast<int>(cur / static_cast<uint32_t>(pw));
     const bool free_e = pass[cur + 1], free_w = pass[cur - 1];
     const bool free_n = pass[cur + pw], free_s = pass[cur - pw];
     const bool ok[8] = {free_e, free_w, free_n, free_s, free_n && free_e, free_n && free_w, free_s && free_e,
@@ -179,8 +192,8 @@ GridSearchResult GridSearch::search(int start_x, int start_y, int goal_x, int go
       nn.g = ng;
       nn.parent = cur;
       nn.gen = open_gen;
-      const double h = h_of(nb);
-      heap_push(HeapEntry{ng + h, static_cast<float>(h), nb});
+      const double h = h_of(cx + off_x[d], cy + off_y[d]);
+      heap_push(HeapEntry{fixed_f(ng + h), static_cast<float>(h), nb});
     }
   }
   if (!result.found) {

@@ -40,7 +40,7 @@ class GridSearch {
     uint32_t gen;     // 2*search_id: open, 2*search_id+1: closed; anything else: unseen
   };
   struct HeapEntry {
-    double f;
+    int64_t f;  // f = g + h in fixed point
     float h;
     uint32_t idx;
   };

@@ -9,6 +9,7 @@ planning:
   max_distance_with_cost: 1.0     # m, 10x the radius: closer cells pay (d_max - d)^alpha
   distance_cost_exponent: 1.0     # alpha
   unknown_is_obstacle: true       # unknown cells (log-odds 0) and the map's outside are obstacles
+  start_escape_radius: 0.0        # m, > 0: a start too close to an obstacle escapes to clearance first
 
 # Frontier exploration (report II.E.1; src/planning/exploration.hpp ExplorationParams).
 exploration:
@@ -22,3 +23,4 @@ exploration:
   revisit_radius: 0.25            # m, frontiers whose target is this near a scanned one are exhausted
   drive_timeout_s: 120.0          # give up a target (home: re-plan) after driving this long
   max_home_attempts: 5            # plans home before FAILED
+  start_escape_radius: 0.3        # m, exploration lets the robot escape to clearance from this close

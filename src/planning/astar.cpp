@@ -101,6 +101,49 @@ bool AStarPlanner::is_path_valid(const std::vector<Pose2D>& path) const {
   return reached_valid;
 }
 
+std::optional<Cell> AStarPlanner::escape_cell(Cell start) const {
+  // Breadth-first over cells that are not obstacles, within the radius; the valid cell nearest
+  // (Euclidean) to the start wins.
+  const double mpc = geometry_.meters_per_cell();
+  const int r = static_cast<int>(std::ceil(params_.start_escape_radius / mpc));
+  const int side = 2 * r + 1;
+  std::vector<uint8_t> seen(static_cast<size_t>(side) * static_cast<size_t>(side), 0);
+  std::vector<Cell> queue{start};
+  seen[static_cast<size_t>(r) * side + r] = 1;
+  std::optional<Cell> best;
+  double best_d2 = 0.0;
+  for (size_t q = 0; q < queue.size(); ++q) {
+    const Cell c = queue[q];
+    if (is_valid_cell(c.x, c.y)) {
+      const double d2 = std::pow(c.x - start.x, 2) + std::pow(c.y - start.y, 2);
+      if (!best || d2 < best_d2) {
+        best = c;
+        best_d2 = d2;
+      }
+      continue;  // do not search beyond valid cells
+    }
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Cell n{c.x + dx, c.y + dy};
+        const int lx = n.x - start.x + r, ly = n.y - start.y + r;
+        if (lx < 0 || ly < 0 || lx >= side || ly >= side || !geometry_.in_bounds(n)) {
+          continue;
+        }
+        if ((n.x - start.x) * (n.x - start.x) + (n.y - start.y) * (n.y - start.y) > r * r) {
+          continue;
+        }
+        uint8_t& m = seen[static_cast<size_t>(ly) * side + lx];
+        if (m || distances_.distance(n.x, n.y) <= 0.0) {
+          continue;
+        }
+        m = 1;
+        queue.push_back(n);
+      }
+    }
+  }
+  return best;
+}
+
 PlanResult AStarPlanner::fail(const Pose2D& start, PlanStatus status, std::string reason) const {
   PlanResult r;
   r.status = status;
@@ -133,7 +176,11 @@ PlanResult AStarPlanner::plan(const Pose2D& start, const Pose2D& goal) {
   if (!geometry_.in_bounds(g)) {
     return fail(start, PlanStatus::kGoalOutsideMap, fmt::format("goal ({:.3f}, {:.3f}) is outside the map", goal.x, goal.y));
   }
-  if (!is_valid_cell(s.x, s.y)) {
+  std::optional<Cell> escape;
+  if (!is_valid_cell(s.x, s.y) && params_.start_escape_radius > 0.0 && distances_.distance(s.x, s.y) > 0.0) {
+    escape = escape_cell(s);
+  }
+  if (!is_valid_cell(s.x, s.y) && !escape) {
     return fail(start, PlanStatus::kStartInObstacle,
                 fmt::format("start ({:.3f}, {:.3f}) is {:.3f} m from an obstacle (needs more than {:.3f} m)", start.x,
                             start.y, distances_.distance(s.x, s.y), params_.min_distance_to_obstacle));
@@ -143,7 +190,8 @@ PlanResult AStarPlanner::plan(const Pose2D& start, const Pose2D& goal) {
                 fmt::format("goal ({:.3f}, {:.3f}) is {:.3f} m from an obstacle (needs more than {:.3f} m)", goal.x,
                             goal.y, distances_.distance(g.x, g.y), params_.min_distance_to_obstacle));
   }
-  GridSearchResult found = search_.search(s.x, s.y, g.x, g.y, Heuristic::kEuclidean);
+  const Cell from = escape ? *escape : s;
+  GridSearchResult found = search_.search(from.x, from.y, g.x, g.y, Heuristic::kEuclidean);
   if (!found.found) {
     PlanResult r = fail(start, PlanStatus::kNoPath,
                         fmt::format("no path from ({:.3f}, {:.3f}) to ({:.3f}, {:.3f}) after {} expansions", start.x,
@@ -164,12 +212,12 @@ PlanResult AStarPlanner::plan(const Pose2D& start, const Pose2D& goal) {
   r.expansions = found.expansions;
   r.num_cells = static_cast<int>(cells.size());
   r.path.push_back(start);
-  for (size_t i = 1; i + 1 < pruned.size(); ++i) {
+  for (size_t i = escape ? 0 : 1; i + 1 < pruned.size(); ++i) {
     const Point2 c = geometry_.cell_center(pruned[i].x, pruned[i].y);
     const Pose2D& prev = r.path.back();
     r.path.push_back(Pose2D{c.x, c.y, std::atan2(c.y - prev.y, c.x - prev.x)});
   }
-  if (pruned.size() > 1 || distance(start, goal) > 0.0) {
+  if (pruned.size() > 1 || escape || distance(start, goal) > 0.0) {
     r.path.push_back(goal);
   }
   return r;

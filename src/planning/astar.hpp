@@ -7,6 +7,7 @@
 // path starts with the start pose itself and ends with the goal pose. A failed plan returns just
 // the start pose (as the real stack does) and a reason.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ struct SearchParams {
   double max_distance_with_cost = 1.0;    // m, 10x the robot radius: the safety cost reaches this far
   double distance_cost_exponent = 1.0;    // alpha in (d_max - d_obs)^alpha
   bool unknown_is_obstacle = true;        // unknown cells (log-odds 0) and the outside are obstacles
+  double start_escape_radius = 0.0;       // m; > 0: a start too close to (not in) an obstacle first
+                                          // moves to the nearest valid cell within this radius
 
   template <class V>
   void visit(V& v) {
@@ -30,6 +33,8 @@ struct SearchParams {
     v("max_distance_with_cost", max_distance_with_cost, "m; cells closer than this pay a safety cost");
     v("distance_cost_exponent", distance_cost_exponent, "exponent of the safety cost (d_max - d)^alpha");
     v("unknown_is_obstacle", unknown_is_obstacle, "treat unknown cells (log-odds 0) as obstacles");
+    v("start_escape_radius", start_escape_radius,
+      "m; if > 0, a start too close to an obstacle (but not in one) escapes to the nearest valid cell this near");
   }
 };
 
@@ -77,6 +82,7 @@ class AStarPlanner {
  private:
   void rebuild_search_grid();
   PlanResult fail(const Pose2D& start, PlanStatus status, std::string reason) const;
+  std::optional<Cell> escape_cell(Cell start) const;
 
   SearchParams params_;
   OccupancyGrid geometry_;  // the map (kept for world <-> cell conversion)

@@ -35,7 +35,12 @@ const char* to_string(ExplorationState state) {
 }
 
 ExplorationStateMachine::ExplorationStateMachine(ExplorationParams params, SearchParams search)
-    : params_(params), planner_(search) {}
+    : params_(params), planner_(search) {
+  // The robot itself may stray a little too close to an obstacle (controller error, a newly seen
+  // wall): let it escape to clearance rather than declare every frontier unreachable.
+  search.start_escape_radius = std::max(search.start_escape_radius, params_.start_escape_radius);
+  planner_.set_params(search);
+}
 
 void ExplorationStateMachine::emit(ExplorationOutput& out, int64_t now, ExplorationStatusCode code) {
   out.statuses.push_back(ExplorationStatusUpdate{now, state_, code});

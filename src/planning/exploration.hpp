@@ -35,6 +35,7 @@ struct ExplorationParams {
   double revisit_radius = 0.25;        // m; a frontier whose target is this near a scanned target is exhausted
   double drive_timeout_s = 120.0;      // give up a target (re-plan home) after driving this long
   int max_home_attempts = 5;           // re-plans home (timeouts) before FAILED
+  double start_escape_radius = 0.3;    // m; a robot too close to an obstacle first drives to the nearest valid cell
 
   template <class V>
   void visit(V& v) {
@@ -49,6 +50,8 @@ struct ExplorationParams {
     v("revisit_radius", revisit_radius, "m; frontiers whose target is this near a scanned target are exhausted");
     v("drive_timeout_s", drive_timeout_s, "s of driving after which a target is given up (home: re-planned)");
     v("max_home_attempts", max_home_attempts, "plans home tried before FAILED");
+    v("start_escape_radius", start_escape_radius,
+      "m; when the robot is too close to an obstacle, plans start from the nearest valid cell this near");
   }
 };
 

@@ -338,3 +338,29 @@ TEST(AStarCases, SafetyCheckRejectsPathsThroughObstacles) {
   EXPECT_FALSE(path_is_safe({{0.5, 1.125, 0}, {1.5, 1.125, 0}}, g, 0.1));   // 0.1 m away: too close
   EXPECT_TRUE(path_is_safe({{0.5, 1.175, 0}, {1.5, 1.175, 0}}, g, 0.1));    // 0.15 m away
 }
+
+TEST(AStar, StartTooCloseEscapesToClearanceWhenAllowed) {
+  OccupancyGrid g(40, 40, 0.05, 0, 0, -100);
+  for (int y = 0; y < 40; ++y) g(10, y) = 100;  // a wall at x = 0.5 m
+  SearchParams p;
+  p.unknown_is_obstacle = false;
+  AStarPlanner planner(p);
+  planner.set_map(g);
+  const Pose2D start{0.57, 1.0, 0};  // 0.05 m from the wall: too close
+  const Pose2D goal{1.5, 1.0, 0};
+  EXPECT_EQ(planner.plan(start, goal).status, PlanStatus::kStartInObstacle);
+  p.start_escape_radius = 0.3;
+  planner.set_params(p);
+  const PlanResult r = planner.plan(start, goal);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_EQ(r.path.front().x, start.x);
+  ASSERT_GE(r.path.size(), 2u);
+  const Cell first = g.world_to_cell(r.path[1].x, r.path[1].y);
+  EXPECT_TRUE(planner.is_valid_cell(first.x, first.y));
+  EXPECT_LT(distance(r.path[0], r.path[1]), 0.15);
+  // Never out of an obstacle cell itself, and never farther than the radius.
+  EXPECT_EQ(planner.plan({0.52, 1.0, 0}, goal).status, PlanStatus::kStartInObstacle);
+  for (int y = 0; y < 40; ++y) g(14, y) = 100;  // a second wall: the gap has no valid cell
+  planner.set_map(g);
+  EXPECT_EQ(planner.plan({0.62, 1.0, 0}, goal).status, PlanStatus::kStartInObstacle);
+}

@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   SearchParams search;
   params::Binder binder(app);
   binder.bind("exploration", params);
-  binder.bind("planning", search);
+  binder.bind("planning", search, "planning.");  // flags --planning.<key> (keys overlap)
   CLI11_PARSE(app, argc, argv);
   try {
     if (!binder.apply()) {

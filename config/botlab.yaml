@@ -22,5 +22,7 @@ exploration:
   max_target_to_frontier: 1.0     # m, frontiers farther from every reachable cell are unreachable
   revisit_radius: 0.25            # m, frontiers whose target is this near a scanned one are exhausted
   drive_timeout_s: 120.0          # give up a target (home: re-plan) after driving this long
+  stall_time_s: 10.0              # a confirmed path without progress this long has stalled
+  stall_distance: 0.02            # m, moving less than this is no progress
   max_home_attempts: 5            # plans home before FAILED
   start_escape_radius: 0.3        # m, exploration lets the robot escape to clearance from this close

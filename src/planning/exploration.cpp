@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 #include <limits>
 
+#include "common/time.hpp"
+
 namespace botlab::planning {
 
 using mbot_lcm_msgs::exploration_status_t;
@@ -132,8 +134,24 @@ bool ExplorationStateMachine::plan_and_send(const Pose2D& goal, ExplorationOutpu
   confirmed_ = false;
   last_send_us_ = now;
   drive_start_us_ = now;
+  progress_pose_ = *pose_;
+  progress_us_ = now;
   out.path = path_;
   return true;
+}
+
+bool ExplorationStateMachine::stalled(int64_t now) {
+  if (!path_active_ || !confirmed_) {
+    progress_us_ = now;  // the clock starts once the controller has the path
+    progress_pose_ = *pose_;
+    return false;
+  }
+  if (distance(*pose_, progress_pose_) >= params_.stall_distance) {
+    progress_pose_ = *pose_;
+    progress_us_ = now;
+    return false;
+  }
+  return now - progress_us_ > seconds_us(params_.stall_time_s);
 }
 
 bool ExplorationStateMachine::remaining_path_valid() const {
@@ -228,9 +246,16 @@ void ExplorationStateMachine::step_exploring(ExplorationOutput& out, int64_t now
       scan_until_us_ = now + seconds_us(params_.scan_time_s);
       out.log.push_back(fmt::format("reached ({:.2f}, {:.2f}); scanning for {:.1f} s", target_.x, target_.y,
                                     params_.scan_time_s));
-    } else if (now - drive_start_us_ > seconds_us(params_.drive_timeout_s)) {
-      out.log.push_back(fmt::format("gave up target ({:.2f}, {:.2f}) after {:.0f} s", target_.x, target_.y,
-                                    params_.drive_timeout_s));
+    } else if (stalled(now) && distance(*pose_, target_) <= 3.0 * params_.target_tolerance) {
+      phase_ = Phase::kScanning;  // the controller stopped close by: scan from here
+      path_active_ = false;
+      scan_until_us_ = now + seconds_us(params_.scan_time_s);
+      out.log.push_back(fmt::format("stopped {:.2f} m from ({:.2f}, {:.2f}); scanning here", distance(*pose_, target_),
+                                    target_.x, target_.y));
+    } else if (now - drive_start_us_ > seconds_us(params_.drive_timeout_s) ||
+               now - progress_us_ > seconds_us(params_.stall_time_s)) {
+      out.log.push_back(fmt::format("gave up target ({:.2f}, {:.2f}) after {:.0f} s (stalled or timed out)",
+                                    target_.x, target_.y, utime_to_seconds(now - drive_start_us_)));
       visited_.push_back({target_.x, target_.y});
       phase_ = Phase::kSelect;
     } else if (map_changed && !remaining_path_valid()) {
@@ -260,7 +285,8 @@ void ExplorationStateMachine::step_returning(ExplorationOutput& out, int64_t now
     enter(ExplorationState::kCompleted, out, now);
     return;
   }
-  const bool timed_out = path_active_ && now - drive_start_us_ > seconds_us(params_.drive_timeout_s);
+  const bool timed_out =
+      path_active_ && (now - drive_start_us_ > seconds_us(params_.drive_timeout_s) || stalled(now));
   if (phase_ == Phase::kSelect || timed_out || (map_changed && !remaining_path_valid())) {
     if (phase_ == Phase::kSelect || timed_out) {
       if (home_attempts_ >= params_.max_home_attempts) {

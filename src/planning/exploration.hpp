@@ -34,6 +34,8 @@ struct ExplorationParams {
   double max_target_to_frontier = 1.0;  // m; a frontier whose nearest reachable cell is farther is unreachable
   double revisit_radius = 0.25;        // m; a frontier whose target is this near a scanned target is exhausted
   double drive_timeout_s = 120.0;      // give up a target (re-plan home) after driving this long
+  double stall_time_s = 10.0;          // a confirmed path with no progress for this long has stalled
+  double stall_distance = 0.02;        // m, "no progress": the pose moved less than this
   int max_home_attempts = 5;           // re-plans home (timeouts) before FAILED
   double start_escape_radius = 0.3;    // m; a robot too close to an obstacle first drives to the nearest valid cell
 
@@ -49,6 +51,9 @@ struct ExplorationParams {
       "m; frontiers farther than this from any reachable cell are unreachable");
     v("revisit_radius", revisit_radius, "m; frontiers whose target is this near a scanned target are exhausted");
     v("drive_timeout_s", drive_timeout_s, "s of driving after which a target is given up (home: re-planned)");
+    v("stall_time_s", stall_time_s,
+      "s; a confirmed path without progress this long has stalled (scan if near the target, else re-plan)");
+    v("stall_distance", stall_distance, "m; moving less than this counts as no progress");
     v("max_home_attempts", max_home_attempts, "plans home tried before FAILED");
     v("start_escape_radius", start_escape_radius,
       "m; when the robot is too close to an obstacle, plans start from the nearest valid cell this near");
@@ -116,6 +121,7 @@ class ExplorationStateMachine {
   void select_target(ExplorationOutput& out, int64_t now);
   bool plan_and_send(const Pose2D& goal, ExplorationOutput& out, int64_t now, std::string* reason);
   bool remaining_path_valid() const;
+  bool stalled(int64_t now);
   void emit(ExplorationOutput& out, int64_t now, ExplorationStatusCode code);
 
   ExplorationParams params_;
@@ -132,6 +138,8 @@ class ExplorationStateMachine {
   bool confirmed_ = false;
   int64_t last_send_us_ = 0;
   int64_t drive_start_us_ = 0;
+  Pose2D progress_pose_;        // where the robot was at progress_us_
+  int64_t progress_us_ = 0;
   int64_t scan_until_us_ = 0;
   int64_t last_status_us_ = 0;
   bool status_sent_ = false;

@@ -257,3 +257,33 @@ TEST(ExplorationClosedLoop, KinematicRobotExploresTheWorldAndReturnsHome) {
               utime_to_seconds(t));
   EXPECT_GE(share, 0.95);
 }
+
+TEST(ExplorationStateMachine, AStalledRobotGivesUpTheTarget) {
+  std::vector<std::string> rows(24, std::string(80, '.'));
+  rows.front() = rows.back() = std::string(80, '#');
+  for (auto& r : rows) {
+    r[0] = '#';
+    for (int x = 70; x < 80; ++x) r[static_cast<size_t>(x)] = '?';
+  }
+  const OccupancyGrid g = grid_from_rows(rows);
+  ExplorationParams params;
+  params.stall_time_s = 5.0;
+  ExplorationStateMachine m(params);
+  const Pose2D start{0.5, 0.575, 0};
+  ExplorationOutput out = m.update(input_at(0, &g, start));
+  ASSERT_TRUE(out.path.has_value());
+  ExplorationInput confirm = input_at(kSecond / 10, nullptr, start);
+  confirm.confirmations = {out.path->utime};
+  m.update(confirm);
+  // The robot never moves: before the stall time nothing happens, after it the target is given
+  // up, the frontier counts as exhausted and the robot (still at home) completes.
+  m.update(input_at(4 * kSecond, nullptr, start));
+  EXPECT_EQ(m.state(), ExplorationState::kExploringMap);
+  bool gave_up = false;
+  for (int64_t t = 5 * kSecond; t < 7 * kSecond; t += kSecond / 10) {
+    out = m.update(input_at(t, nullptr, start));
+    for (const auto& line : out.log) gave_up |= line.find("gave up") != std::string::npos;
+  }
+  EXPECT_TRUE(gave_up);
+  EXPECT_EQ(m.state(), ExplorationState::kCompleted);
+}

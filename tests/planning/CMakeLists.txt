@@ -1,6 +1,6 @@
 botlab_add_test(planning_test
   SOURCES distance_grid_test.cpp astar_test.cpp frontiers_test.cpp exploration_test.cpp
-  DEPS botlab_planning
+  DEPS botlab_planning botlab_viz
   LABEL unit)
 botlab_add_test(movingai_test SOURCES movingai_test.cpp DEPS botlab_planning LABEL unit)
 botlab_add_test(movingai_large_test SOURCES movingai_test.cpp DEPS botlab_planning LABEL integration TIMEOUT 600)
@@ -24,3 +24,6 @@ set_tests_properties(astar_bench_rejects_malformed_scen PROPERTIES LABELS integr
   PASS_REGULAR_EXPRESSION "astar_bench: .*expected a .version. line first")
 
 botlab_add_benchmark(planning_bench SOURCES planning_bench.cpp DEPS botlab_planning ARGS --benchmark_min_time=0.2)
+add_test(NAME astar_test_reports_missing_data COMMAND astar_test --data-dir ${CMAKE_CURRENT_BINARY_DIR}/no-such-dir)
+set_tests_properties(astar_test_reports_missing_data PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "astar_test: .*no-such-dir/convex.map: cannot open")

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <deque>
 
+#include <filesystem>
+
+#include "common/grid_image.hpp"
 #include "common/raycast.hpp"
 #include "common/time.hpp"
 #include "planning/exploration.hpp"
@@ -193,6 +196,7 @@ TEST(ExplorationClosedLoop, KinematicRobotExploresTheWorldAndReturnsHome) {
   int64_t last_path = -1;
   int paths = 0, resends = 0;
   double min_clearance = 1e9;
+  std::vector<Point2> trace;
   std::vector<int64_t> confirmations;
   int64_t t = 0;
   for (int step = 0; step < 40000 && !machine.finished(); ++step, t += static_cast<int64_t>(dt * kSecond)) {
@@ -220,6 +224,7 @@ TEST(ExplorationClosedLoop, KinematicRobotExploresTheWorldAndReturnsHome) {
       }
     }
     robot.step(dt, speed);
+    trace.push_back({robot.pose.x, robot.pose.y});
     const Cell c = world.world_to_cell(robot.pose.x, robot.pose.y);
     min_clearance = std::min(min_clearance, world_clearance.distance(c.x, c.y));
   }
@@ -256,6 +261,13 @@ TEST(ExplorationClosedLoop, KinematicRobotExploresTheWorldAndReturnsHome) {
               100.0 * share, reachable, machine.targets_visited(), paths, distance(robot.pose, home),
               utime_to_seconds(t));
   EXPECT_GE(share, 0.95);
+  // A picture of the final map and the robot's trace, for the report.
+  const std::string dir = std::string(BOTLAB_BIN_DIR) + "/../out/planning";
+  std::filesystem::create_directories(dir);
+  viz::GridImage image(map, 4);
+  image.draw_path(trace, viz::kBlue, 1);
+  image.draw_pose(home, viz::kGreen);
+  image.save(dir + "/exploration_kinematic.png");
 }
 
 TEST(ExplorationStateMachine, AStalledRobotGivesUpTheTarget) {

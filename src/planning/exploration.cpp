@@ -94,7 +94,11 @@ ExplorationOutput ExplorationStateMachine::update(const ExplorationInput& in) {
     }
   }
 
-  if (state_ == ExplorationState::kInitializing && have_map_ && pose_) {
+  if (state_ == ExplorationState::kInitializing && have_map_ && pose_ && !map_has_free_space_near(*pose_)) {
+    if (map_changed) {
+      out.log.push_back("waiting for a map with free space around the robot");
+    }
+  } else if (state_ == ExplorationState::kInitializing && have_map_ && pose_) {
     home_ = pose_;
     out.log.push_back(fmt::format("home is ({:.3f}, {:.3f})", home_->x, home_->y));
     enter(ExplorationState::kExploringMap, out, now);
@@ -138,6 +142,21 @@ bool ExplorationStateMachine::plan_and_send(const Pose2D& goal, ExplorationOutpu
   progress_us_ = now;
   out.path = path_;
   return true;
+}
+
+bool ExplorationStateMachine::map_has_free_space_near(const Pose2D& p) const {
+  // A first map published before any scan was integrated is all unknown: exploring it would end
+  // at once. Wait for free cells within 0.3 m of the robot.
+  const Cell c = map_.world_to_cell(p.x, p.y);
+  const int r = std::max(1, static_cast<int>(std::ceil(0.3 / map_.meters_per_cell())));
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      if (dx * dx + dy * dy <= r * r && map_.in_bounds(c.x + dx, c.y + dy) && map_(c.x + dx, c.y + dy) < 0) {
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 bool ExplorationStateMachine::stalled(int64_t now) {

@@ -2,7 +2,8 @@
 // Frontier exploration as a state machine (report II.E.1, REFERENCE.md §5), without I/O: the
 // process feeds it the latest map, pose and path confirmations and publishes what it returns.
 //
-// INITIALIZING until the first map and pose (the first pose is home). EXPLORING_MAP: pick the
+// INITIALIZING until the first map (with free cells around the robot) and pose (the first pose
+// is home). EXPLORING_MAP: pick the
 // frontier whose centroid is nearest the robot, plan to its target cell, send the path (re-sent
 // every resend_period_s until the controller confirms it), drive until the pose is within
 // target_tolerance of the target, scan for scan_time_s, repeat. The path is re-planned when a new
@@ -122,6 +123,7 @@ class ExplorationStateMachine {
   bool plan_and_send(const Pose2D& goal, ExplorationOutput& out, int64_t now, std::string* reason);
   bool remaining_path_valid() const;
   bool stalled(int64_t now);
+  bool map_has_free_space_near(const Pose2D& p) const;
   void emit(ExplorationOutput& out, int64_t now, ExplorationStatusCode code);
 
   ExplorationParams params_;

@@ -104,6 +104,16 @@ TEST(ExplorationStateMachine, StaysInitializingUntilMapAndPose) {
   EXPECT_TRUE(has_status(out, ExplorationState::kInitializing, ExplorationStatusCode::kInProgress));
   out = m.update(input_at(kSecond, nullptr, Pose2D{0.5, 0.5, 0}));
   EXPECT_EQ(m.state(), ExplorationState::kInitializing);
+  // A map with nothing known yet (published before the first scan) does not start exploring.
+  const OccupancyGrid unknown(20, 20, 0.05, 0.0, 0.0, 0);
+  out = m.update(input_at(2 * kSecond, &unknown, Pose2D{0.5, 0.5, 0}));
+  EXPECT_EQ(m.state(), ExplorationState::kInitializing);
+  OccupancyGrid first_scan = unknown;
+  for (int y = 6; y < 14; ++y)
+    for (int x = 6; x < 14; ++x) first_scan(x, y) = -100;
+  out = m.update(input_at(3 * kSecond, &first_scan, std::nullopt));
+  EXPECT_EQ(m.state(), ExplorationState::kExploringMap);
+  EXPECT_TRUE(has_status(out, ExplorationState::kInitializing, ExplorationStatusCode::kComplete));
   // NaN poses are dropped, not taken as home.
   ExplorationStateMachine m2;
   const OccupancyGrid g = grid_from_rows({"#####", "#...#", "#...#", "#...#", "#####"}, 0.1);

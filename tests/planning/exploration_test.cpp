@@ -4,6 +4,7 @@
 #include <deque>
 
 #include <filesystem>
+#include <random>
 
 #include "common/grid_image.hpp"
 #include "common/raycast.hpp"
@@ -191,13 +192,91 @@ TEST(ExplorationStateMachine, ResendsUntilConfirmedAndReplansWhenTheMapBlocksThe
   EXPECT_FALSE(m.path_confirmed());
 }
 
+namespace {
+
+// A seeded perfect maze (depth-first carving) of nx x ny cells, 0.8 m corridors, 0.1 m walls.
+OccupancyGrid make_maze(unsigned seed, int nx, int ny) {
+  const int cell = 16, wall = 2;
+  OccupancyGrid w(nx * cell + wall, ny * cell + wall, 0.05, 0.0, 0.0, 100);
+  std::mt19937 rng(seed);
+  std::vector<uint8_t> visited(static_cast<size_t>(nx * ny), 0);
+  const auto carve = [&](int x0, int y0, int x1, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) w(x, y) = -100;
+  };
+  std::vector<std::pair<int, int>> stack{{0, 0}};
+  visited[0] = 1;
+  carve(wall, wall, cell, cell);
+  while (!stack.empty()) {
+    auto [cx, cy] = stack.back();
+    std::vector<std::pair<int, int>> next;
+    const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (const auto& o : d) {
+      const int x = cx + o[0], y = cy + o[1];
+      if (x >= 0 && y >= 0 && x < nx && y < ny && !visited[static_cast<size_t>(y * nx + x)]) next.push_back({x, y});
+    }
+    if (next.empty()) {
+      stack.pop_back();
+      continue;
+    }
+    const auto [x, y] = next[rng() % next.size()];
+    visited[static_cast<size_t>(y * nx + x)] = 1;
+    carve(x * cell + wall, y * cell + wall, (x + 1) * cell, (y + 1) * cell);
+    carve(std::min(cx, x) * cell + wall, std::min(cy, y) * cell + wall, std::max(cx, x) * cell + cell,
+          std::max(cy, y) * cell + cell);  // the opening between the two cells
+    stack.push_back({x, y});
+  }
+  return w;
+}
+
+struct LoopResult {
+  ExplorationState state;
+  std::string failure;
+  std::vector<ExplorationState> states, completed;
+  double home_error = 0, min_clearance = 0, share = 0;
+  int paths = 0, resends = 0, targets = 0;
+  double seconds = 0;
+};
+
+LoopResult run_closed_loop(const OccupancyGrid& world, const Pose2D& start, const std::string& picture);
+
+}  // namespace
+
 TEST(ExplorationClosedLoop, KinematicRobotExploresTheWorldAndReturnsHome) {
-  const OccupancyGrid world = make_world();
+  const LoopResult r = run_closed_loop(make_world(), {0.6, 0.6, 0.0}, "exploration_kinematic.png");
+  ASSERT_EQ(r.state, ExplorationState::kCompleted) << r.failure;
+  const std::vector<ExplorationState> expected = {ExplorationState::kInitializing, ExplorationState::kExploringMap,
+                                                  ExplorationState::kReturningHome, ExplorationState::kCompleted};
+  EXPECT_EQ(r.states, expected);
+  EXPECT_EQ(r.completed, expected);
+  EXPECT_LE(r.home_error, 0.05);
+  EXPECT_GT(r.min_clearance, 0.1);
+  EXPECT_GE(r.resends, r.paths);
+  EXPECT_GE(r.targets, 3);
+  EXPECT_GE(r.share, 0.95);
+}
+
+class ExplorationMaze : public ::testing::TestWithParam<unsigned> {};
+
+TEST_P(ExplorationMaze, KinematicRobotExploresASeededMazeAndReturnsHome) {
+  const LoopResult r = run_closed_loop(make_maze(GetParam(), 5, 4), {0.45, 0.45, 0.0},
+                                       "exploration_maze_" + std::to_string(GetParam()) + ".png");
+  ASSERT_EQ(r.state, ExplorationState::kCompleted) << r.failure;
+  EXPECT_LE(r.home_error, 0.05);
+  EXPECT_GT(r.min_clearance, 0.1);
+  EXPECT_GE(r.share, 0.95);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, ExplorationMaze, ::testing::Values(1u, 2u, 3u));
+
+namespace {
+
+LoopResult run_closed_loop(const OccupancyGrid& world, const Pose2D& start, const std::string& picture) {
   OccupancyGrid map(world.width(), world.height(), world.meters_per_cell(), world.origin_x(), world.origin_y(), 0);
   ExplorationParams params;
   params.scan_time_s = 1.0;
   ExplorationStateMachine machine(params);
-  KinematicRobot robot{{0.6, 0.6, 0.0}, {}};
+  KinematicRobot robot{start, {}};
   const Pose2D home = robot.pose;
   const ObstacleDistanceGrid world_clearance(world, false);
   const double dt = 0.1, speed = 0.4;
@@ -238,15 +317,6 @@ TEST(ExplorationClosedLoop, KinematicRobotExploresTheWorldAndReturnsHome) {
     const Cell c = world.world_to_cell(robot.pose.x, robot.pose.y);
     min_clearance = std::min(min_clearance, world_clearance.distance(c.x, c.y));
   }
-  ASSERT_EQ(machine.state(), ExplorationState::kCompleted) << machine.failure_reason();
-  const std::vector<ExplorationState> expected = {ExplorationState::kInitializing, ExplorationState::kExploringMap,
-                                                  ExplorationState::kReturningHome, ExplorationState::kCompleted};
-  EXPECT_EQ(states, expected);
-  EXPECT_EQ(completed, expected);
-  EXPECT_LE(distance(robot.pose, home), 0.05);
-  EXPECT_GT(min_clearance, 0.1);
-  EXPECT_GE(resends, paths);
-  EXPECT_GE(machine.targets_visited(), 3);
   // Explored share of the free space reachable from home.
   std::vector<uint8_t> seen(static_cast<size_t>(world.num_cells()), 0);
   std::deque<Cell> queue{world.world_to_cell(home.x, home.y)};
@@ -266,19 +336,31 @@ TEST(ExplorationClosedLoop, KinematicRobotExploresTheWorldAndReturnsHome) {
       }
     }
   }
-  const double share = static_cast<double>(explored) / reachable;
+  LoopResult r;
+  r.state = machine.state();
+  r.failure = machine.failure_reason();
+  r.states = states;
+  r.completed = completed;
+  r.home_error = distance(robot.pose, home);
+  r.min_clearance = min_clearance;
+  r.share = static_cast<double>(explored) / reachable;
+  r.paths = paths;
+  r.resends = resends;
+  r.targets = machine.targets_visited();
+  r.seconds = utime_to_seconds(t);
   std::printf("explored %.1f %% of %d reachable free cells, %d targets, %d paths, home error %.3f m, %.0f s\n",
-              100.0 * share, reachable, machine.targets_visited(), paths, distance(robot.pose, home),
-              utime_to_seconds(t));
-  EXPECT_GE(share, 0.95);
+              100.0 * r.share, reachable, r.targets, paths, r.home_error, r.seconds);
   // A picture of the final map and the robot's trace, for the report.
   const std::string dir = std::string(BOTLAB_BIN_DIR) + "/../out/planning";
   std::filesystem::create_directories(dir);
   viz::GridImage image(map, 4);
   image.draw_path(trace, viz::kBlue, 1);
   image.draw_pose(home, viz::kGreen);
-  image.save(dir + "/exploration_kinematic.png");
+  image.save(dir + "/" + picture);
+  return r;
 }
+
+}  // namespace
 
 TEST(ExplorationStateMachine, AStalledRobotGivesUpTheTarget) {
   std::vector<std::string> rows(24, std::string(80, '.'));

@@ -28,8 +28,8 @@ void BM_BotlabCases(benchmark::State& state, const std::string& name) {
       ++queries;
     }
   }
-  state.counters["us_per_query"] =
-      benchmark::Counter(static_cast<double>(queries) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["time_per_query"] =
+      benchmark::Counter(static_cast<double>(queries), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["expansions_per_s"] = benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kIsRate);
 }
 
@@ -64,8 +64,8 @@ void BM_MovingAi(benchmark::State& state, const std::string& map_name, const std
       ++queries;
     }
   }
-  state.counters["us_per_query"] =
-      benchmark::Counter(static_cast<double>(queries) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["time_per_query"] =
+      benchmark::Counter(static_cast<double>(queries), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["expansions_per_s"] = benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kIsRate);
 }
 }  // namespace

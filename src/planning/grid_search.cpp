@@ -49,10 +49,16 @@ void GridSearch::set_grid(int width, int height, const std::vector<uint8_t>& tra
 namespace {
 // Heap order: smaller f first; ties go to the smaller h (the deeper node), which saves
 // expansions on open ground.
-inline bool before(int64_t af, float ah, int64_t bf, float bh) { return af < bf || (af == bf && ah < bh); }
-// f is ordered in fixed point (2^-32 units, error below 3e-10 per comparison) so that paths of
-// equal cost tie exactly whatever the rounding of their sums; ties then go deep (smaller h).
-inline int64_t fixed_f(double f) { return static_cast<int64_t>(f * 4294967296.0 + 0.5); }
+// The heap key packs f = g + h in fixed point (2^-20 units) in the high 43 bits and h (2^-10
+// units, saturated) in the low 21: one integer comparison orders by f, then by the smaller h (ties
+// go deep, which saves expansions on open ground), and compiles to conditional moves. Paths of
+// equal cost tie exactly whatever the rounding of their sums; the ordering error is below 1e-6.
+inline uint64_t heap_key(double f, double h) {
+  const uint64_t fq = static_cast<uint64_t>(f * 1048576.0 + 0.5);
+  const double hq = h * 1024.0;
+  const uint64_t hk = hq >= 2097151.0 ? 2097151u : static_cast<uint64_t>(hq);
+  return (fq << 21) | hk;
+}
 }  // namespace
 
 // The open list is a 4-ary heap: half the depth of a binary heap, and the four children of a
@@ -63,7 +69,7 @@ void GridSearch::heap_push(const HeapEntry& e) {
   size_t i = heap_.size() - 1;
   while (i > 0) {
     const size_t parent = (i - 1) / 4;
-    if (!before(e.f, e.h, h[parent].f, h[parent].h)) {
+    if (h[parent].key <= e.key) {
       break;
     }
     h[i] = h[parent];
@@ -90,11 +96,9 @@ GridSearch::HeapEntry GridSearch::heap_pop() {
     size_t best = first;
     const size_t end = std::min(first + 4, n);
     for (size_t c = first + 1; c < end; ++c) {
-      if (before(h[c].f, h[c].h, h[best].f, h[best].h)) {
-        best = c;
-      }
+      best = h[c].key < h[best].key ? c : best;
     }
-    if (!before(h[best].f, h[best].h, last.f, last.h)) {
+    if (last.key <= h[best].key) {
       break;
     }
     h[i] = h[best];
@@ -144,7 +148,7 @@ GridSearchResult GridSearch::search(int start_x, int start_y, int goal_x, int go
   heap_.clear();
   nodes_[start] = Node{0.0, start, open_gen};
   const double h0 = h_of(start_x + 1, start_y + 1);
-  heap_push(HeapEntry{fixed_f(h0), static_cast<float>(h0), start});
+  heap_push(HeapEntry{heap_key(h0, h0), start});
   const uint8_t* pass = pass_.data();
   const double* extra = extra_.empty() ? nullptr : extra_.data();
   Node* nodes = nodes_.data();
@@ -193,7 +197,7 @@ GridSearchResult GridSearch::search(int start_x, int start_y, int goal_x, int go
       nn.parent = cur;
       nn.gen = open_gen;
       const double h = h_of(cx + off_x[d], cy + off_y[d]);
-      heap_push(HeapEntry{fixed_f(ng + h), static_cast<float>(h), nb});
+      heap_push(HeapEntry{heap_key(ng + h, h), nb});
     }
   }
   if (!result.found) {

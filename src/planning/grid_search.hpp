@@ -40,8 +40,7 @@ class GridSearch {
     uint32_t gen;     // 2*search_id: open, 2*search_id+1: closed; anything else: unseen
   };
   struct HeapEntry {
-    int64_t f;  // f = g + h in fixed point
-    float h;
+    uint64_t key;  // f then h, see heap_key()
     uint32_t idx;
   };
 

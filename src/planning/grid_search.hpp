@@ -4,7 +4,7 @@
 // cells traversable), an optional extra cost for entering each cell, and an admissible,
 // consistent heuristic (Euclidean or octile). Built for speed: the grid is stored with a
 // one-cell blocked border so neighbours need no bounds checks, per-cell search state lives in flat
-// arrays reset by a generation counter instead of clearing, and the open list is a binary heap in
+// arrays reset by a generation counter instead of clearing, and the open list is a 4-ary heap (a d-ary binary-heap variant) in
 // a reused vector (lazy deletion). No allocation per node.
 #include <cstdint>
 #include <vector>

@@ -1,0 +1,152 @@
+#pragma once
+// Parameters of the SLAM system (report Table I and §II.C), one struct per concern, gathered in
+// SlamParams (YAML section "slam"). Every default here is also in config/botlab.yaml.
+#include <cstdint>
+#include <string>
+
+namespace botlab::slam {
+
+/// Occupancy grid geometry and the log-odds update (report §II.C.1, Alg. 1).
+struct MappingParams {
+  double width_m = 20.0;           // grid extent, m
+  double height_m = 20.0;
+  double meters_per_cell = 0.025;  // REFERENCE §5 default
+  double origin_x = -10.0;         // world position of cell (0, 0)'s corner
+  double origin_y = -10.0;
+  int hit_odds = 3;                // log-odds added to a ray's end cell
+  int miss_odds = 2;               // log-odds removed from each cell a ray passes
+  double max_laser_distance = 12.0;  // m; longer rays clear free space up to here, no hit
+  double min_laser_distance = 0.1;   // m; shorter rays are ignored
+  bool clear_beyond_max = true;      // trace free space along rays longer than max_laser_distance
+
+  template <class V>
+  void visit(V& v) {
+    v("width_m", width_m, "grid width (m)");
+    v("height_m", height_m, "grid height (m)");
+    v("meters_per_cell", meters_per_cell, "cell size (m)");
+    v("origin_x", origin_x, "x of the grid's lower-left corner (m)");
+    v("origin_y", origin_y, "y of the grid's lower-left corner (m)");
+    v("hit_odds", hit_odds, "log-odds added where a ray ends (1..127)");
+    v("miss_odds", miss_odds, "log-odds removed along a ray (1..127)");
+    v("max_laser_distance", max_laser_distance, "rays are used up to this range (m)");
+    v("min_laser_distance", min_laser_distance, "rays shorter than this are ignored (m)");
+    v("clear_beyond_max", clear_beyond_max, "trace free space along rays beyond max_laser_distance");
+  }
+};
+
+/// Odometry action model, eqs. 21-29 and Table I.
+struct ActionModelParams {
+  double k1 = 0.02;         // rotational noise per unit of rotation
+  double k2 = 0.005;        // translational noise per unit of translation
+  double min_dist = 0.01;   // m; no update below this translation ...
+  double min_theta = 0.01;  // rad; ... and this rotation
+  double min_sigma_trans = 0.005;  // m; noise floor on translation (0 = pure report model)
+  double min_sigma_rot = 0.01;    // rad; noise floor on rotations (0 = pure report model)
+
+  template <class V>
+  void visit(V& v) {
+    v("k1", k1, "rotational uncertainty (eqs. 27, 29)");
+    v("k2", k2, "translational uncertainty (eq. 28)");
+    v("min_dist", min_dist, "distance threshold for a motion update (m)");
+    v("min_theta", min_theta, "angular threshold for a motion update (rad)");
+    v("min_sigma_trans", min_sigma_trans, "floor on the translation std dev (m)");
+    v("min_sigma_rot", min_sigma_rot, "floor on the rotation std devs (rad)");
+  }
+};
+
+/// Likelihood-field sensor model, eqs. 30-31.
+struct SensorModelParams {
+  double sigma_hit = 0.05;    // m, std dev of the endpoint distance
+  int occupied_threshold = 20;  // cells with log-odds above this are obstacles
+  int search_range = 10;      // cells; nearest obstacle searched within this radius
+  double far_distance = 0.3;  // m, the distance used when nothing lies within search_range
+  int ray_stride = 1;         // use every n-th ray
+  double likelihood_scale = 1.0;  // multiplies the log-likelihood (1 = eq. 31 exactly)
+
+  template <class V>
+  void visit(V& v) {
+    v("sigma_hit", sigma_hit, "std dev of the ray endpoint distance (m)");
+    v("occupied_threshold", occupied_threshold, "log-odds above which a cell is an obstacle");
+    v("search_range", search_range, "radius of the nearest-obstacle search (cells)");
+    v("far_distance", far_distance, "distance assumed when no obstacle is within search_range (m)");
+    v("ray_stride", ray_stride, "use every n-th ray of a scan");
+    v("likelihood_scale", likelihood_scale, "factor on each scan's log-likelihood (tempering)");
+  }
+};
+
+/// Particle filter (Alg. 2) and reinvigoration.
+struct ParticleFilterParams {
+  int num_particles = 1000;
+  int64_t seed = 1;              // RNG seed: the same seed gives the same run
+  double quality_threshold = 0.15;  // reinvigorate below this quality (see ParticleFilter::quality)
+  double quality_hit_distance = 0.1;  // m; a ray "fits" when its endpoint is this close to an obstacle
+  double reinvigorate_fraction = 0.1;  // share of particles re-drawn in free space
+  bool reinvigorate_in_slam = false;   // full SLAM's map is incomplete: reinvigoration off there
+  double estimate_radius = 0.3;  // m; the pose is the weighted mean of particles this close to the best
+
+  template <class V>
+  void visit(V& v) {
+    v("num_particles", num_particles, "number of particles");
+    v("seed", seed, "random seed");
+    v("quality_threshold", quality_threshold, "reinvigorate when the quality drops below this");
+    v("quality_hit_distance", quality_hit_distance, "endpoint distance counted as fitting the map (m)");
+    v("reinvigorate_fraction", reinvigorate_fraction, "share of particles redrawn in free space");
+    v("reinvigorate_in_slam", reinvigorate_in_slam, "also reinvigorate during full SLAM");
+    v("estimate_radius", estimate_radius, "radius around the best particle for the pose mean (m)");
+  }
+};
+
+/// Global relocalization (report §II.E.2).
+struct RelocalizationParams {
+  int num_particles = 10000;
+  double converged_spread = 0.05;       // m, weighted position std dev counted as converged
+  double converged_heading_spread = 0.05;  // rad
+  double sigma_scale = 4.0;   // sensor sigma multiplier while global (annealed to 1)
+  double jitter_xy = 0.02;    // m, roughening noise after each resampling
+  double jitter_theta = 0.02;  // rad
+  int min_updates = 5;        // do not declare convergence before this many scans
+
+  template <class V>
+  void visit(V& v) {
+    v("num_particles", num_particles, "particles spread over free space");
+    v("converged_spread", converged_spread, "position spread below which it has converged (m)");
+    v("converged_heading_spread", converged_heading_spread, "heading spread for convergence (rad)");
+    v("sigma_scale", sigma_scale, "initial sensor sigma multiplier, annealed to 1");
+    v("jitter_xy", jitter_xy, "position roughening per update (m)");
+    v("jitter_theta", jitter_theta, "heading roughening per update (rad)");
+    v("min_updates", min_updates, "least number of scans before convergence is declared");
+  }
+};
+
+struct SlamParams {
+  MappingParams mapping;
+  ActionModelParams action;
+  SensorModelParams sensor;
+  ParticleFilterParams filter;
+  RelocalizationParams relocalization;
+  double lidar_offset_x = 0.0;  // lidar frame in the robot frame (urdf: at the centre)
+  double lidar_offset_y = 0.0;
+  double lidar_offset_yaw = 0.0;
+  double map_publish_period = 1.0;  // s
+  double max_odometry_gap = 1.0;  // s; a scan with no odometry this close is skipped
+
+  template <class V>
+  void visit(V& v) {
+    v.section("mapping", mapping);
+    v.section("action", action);
+    v.section("sensor", sensor);
+    v.section("filter", filter);
+    v.section("relocalization", relocalization);
+    v("lidar_offset_x", lidar_offset_x, "lidar x in the robot frame (m)");
+    v("lidar_offset_y", lidar_offset_y, "lidar y in the robot frame (m)");
+    v("lidar_offset_yaw", lidar_offset_yaw, "lidar yaw in the robot frame (rad)");
+    v("map_publish_period", map_publish_period, "seconds between SLAM_MAP messages");
+    v("max_odometry_gap", max_odometry_gap, "largest gap between a scan and odometry (s)");
+  }
+};
+
+/// Throws std::invalid_argument naming the first absurd value (negative sizes, zero cells,
+/// odds outside 1..127, a stride below 1, ...).
+void validate(const SlamParams& params);
+
+}  // namespace botlab::slam

@@ -1,0 +1,294 @@
+#include "slam/slam_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace botlab::slam {
+
+const char* mode_name(Mode mode) {
+  switch (mode) {
+    case Mode::kMappingOnly: return "mapping_only";
+    case Mode::kActionOnly: return "action_only";
+    case Mode::kLocalizationOnly: return "localization_only";
+    case Mode::kFullSlam: return "full_slam";
+    case Mode::kIdle: return "idle";
+    case Mode::kInvalid: break;
+  }
+  return "invalid";
+}
+
+bool PoseBuffer::add(const StampedPose& p) {
+  if (!std::isfinite(p.pose.x) || !std::isfinite(p.pose.y) || !std::isfinite(p.pose.theta)) return false;
+  if (!poses_.empty() && p.utime <= poses_.back().utime) return false;
+  poses_.push_back(p);
+  while (poses_.size() > capacity_) poses_.pop_front();
+  return true;
+}
+
+std::optional<Pose2D> PoseBuffer::at(int64_t t, int64_t max_gap_us) const {
+  if (poses_.empty()) return std::nullopt;
+  if (t <= poses_.front().utime) {
+    if (poses_.front().utime - t > max_gap_us) return std::nullopt;
+    return poses_.front().pose;
+  }
+  if (t >= poses_.back().utime) {
+    if (t - poses_.back().utime > max_gap_us) return std::nullopt;
+    return poses_.back().pose;
+  }
+  const auto it = std::lower_bound(poses_.begin(), poses_.end(), t,
+                                   [](const StampedPose& p, int64_t v) { return p.utime < v; });
+  const StampedPose& b = *it;
+  const StampedPose& a = *(it - 1);
+  if (b.utime - a.utime > 2 * max_gap_us) return std::nullopt;
+  return interpolate(a, b, t);
+}
+
+void validate(const SlamParams& p) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("slam parameter " + what); };
+  const auto& m = p.mapping;
+  if (!(m.meters_per_cell > 0.0) || !std::isfinite(m.meters_per_cell)) fail("mapping.meters_per_cell must be > 0");
+  if (!(m.width_m > 0.0) || !(m.height_m > 0.0) || !std::isfinite(m.width_m) || !std::isfinite(m.height_m))
+    fail("mapping.width_m and height_m must be > 0");
+  if (m.width_m / m.meters_per_cell * (m.height_m / m.meters_per_cell) > 2.0e8) fail("mapping: grid has too many cells");
+  if (m.hit_odds < 0 || m.hit_odds > 127 || m.miss_odds < 0 || m.miss_odds > 127) fail("mapping.hit_odds/miss_odds must be in 0..127");
+  if (!(m.max_laser_distance > 0.0) || !(m.min_laser_distance >= 0.0) || m.min_laser_distance >= m.max_laser_distance)
+    fail("mapping: need 0 <= min_laser_distance < max_laser_distance");
+  if (!std::isfinite(m.origin_x) || !std::isfinite(m.origin_y)) fail("mapping.origin must be finite");
+  const auto& a = p.action;
+  if (!(a.k1 >= 0.0) || !(a.k2 >= 0.0) || !(a.min_dist >= 0.0) || !(a.min_theta >= 0.0) || !(a.min_sigma_rot >= 0.0) ||
+      !(a.min_sigma_trans >= 0.0))
+    fail("action: k1, k2, min_dist, min_theta and the sigma floors must be >= 0");
+  const auto& s = p.sensor;
+  if (!(s.sigma_hit > 0.0)) fail("sensor.sigma_hit must be > 0");
+  if (s.search_range < 0 || s.search_range > 255) fail("sensor.search_range must be in 0..255");
+  if (s.ray_stride < 1) fail("sensor.ray_stride must be >= 1");
+  if (s.occupied_threshold < -128 || s.occupied_threshold > 127) fail("sensor.occupied_threshold must be in -128..127");
+  if (!(s.likelihood_scale > 0.0) || !(s.far_distance >= 0.0)) fail("sensor.likelihood_scale must be > 0, far_distance >= 0");
+  const auto& f = p.filter;
+  if (f.num_particles < 1 || f.num_particles > 1000000) fail("filter.num_particles must be in 1..1000000");
+  if (!(f.reinvigorate_fraction >= 0.0 && f.reinvigorate_fraction <= 1.0)) fail("filter.reinvigorate_fraction must be in 0..1");
+  if (!(f.estimate_radius > 0.0)) fail("filter.estimate_radius must be > 0");
+  const auto& r = p.relocalization;
+  if (r.num_particles < 1 || r.num_particles > 1000000) fail("relocalization.num_particles must be in 1..1000000");
+  if (!(r.sigma_scale >= 1.0) || !(r.converged_spread > 0.0) || !(r.converged_heading_spread > 0.0))
+    fail("relocalization: sigma_scale >= 1 and positive convergence bounds");
+  if (!(p.max_odometry_gap > 0.0)) fail("max_odometry_gap must be > 0");
+}
+
+SlamSystem::SlamSystem(const SlamParams& params, Mode mode)
+    : params_(params),
+      mode_(mode),
+      mapper_(params.mapping, {params.lidar_offset_x, params.lidar_offset_y, params.lidar_offset_yaw}),
+      action_(params.action),
+      sensor_(params.sensor, params.mapping, {params.lidar_offset_x, params.lidar_offset_y, params.lidar_offset_yaw}),
+      filter_(params.filter) {
+  validate(params);
+  map_ = Mapper::make_grid(params.mapping);
+  sensor_.set_map(map_);
+}
+
+void SlamSystem::reset(Mode mode, bool retain_pose) {
+  mode_ = mode;
+  if (retain_pose) {
+    initial_pose_ = pose_.pose;
+  } else {
+    initial_pose_ = {};
+  }
+  started_ = false;
+  relocalizing_ = false;
+  action_.reset();
+  last_scan_time_ = INT64_MIN;
+  if (!(map_fixed_ && (mode == Mode::kLocalizationOnly || mode == Mode::kFullSlam))) {
+    map_fixed_ = false;
+    map_ = Mapper::make_grid(params_.mapping);
+    sensor_.set_map(map_);
+  }
+}
+
+void SlamSystem::set_map(const OccupancyGrid& map) {
+  if (map.empty()) throw std::invalid_argument("set_map: empty map");
+  map_ = map;
+  map_fixed_ = true;
+  sensor_.set_map(map_);
+}
+
+void SlamSystem::set_initial_pose(const Pose2D& pose) { initial_pose_ = pose; }
+
+void SlamSystem::request_relocalization() { reloc_requested_ = true; }
+
+bool SlamSystem::add_odometry(const StampedPose& odometry) {
+  if (!odometry_.add(odometry)) {
+    ++counters_.odometry_rejected;
+    return false;
+  }
+  return true;
+}
+
+bool SlamSystem::add_external_pose(const StampedPose& pose) {
+  if (!external_.add(pose)) {
+    ++counters_.poses_rejected;
+    return false;
+  }
+  return true;
+}
+
+bool SlamSystem::ready(const LaserScan& scan) const {
+  const PoseBuffer& buf = mode_ == Mode::kMappingOnly ? external_ : odometry_;
+  return !buf.empty() && buf.newest() >= scan.end_time();
+}
+
+void SlamSystem::start_filter(const Pose2D& pose) {
+  if (reloc_requested_ && map_fixed_) {
+    reloc_requested_ = false;
+    if (filter_.initialize_uniform(map_, params_.relocalization.num_particles)) {
+      relocalizing_ = true;
+      reloc_ = RelocalizationResult{};
+      return;
+    }
+  }
+  filter_.initialize_at(pose, params_.filter.num_particles);
+}
+
+void SlamSystem::map_scan(const LaserScan& scan, const StampedPose& prev, const StampedPose& cur) {
+  if (map_fixed_ && mode_ != Mode::kFullSlam) return;
+  if (mode_ == Mode::kLocalizationOnly) return;
+  mapper_.update(map_, scan, prev, cur);
+  if (mode_ == Mode::kFullSlam) sensor_.update_map(map_, mapper_.changed());
+}
+
+bool SlamSystem::process_scan(const LaserScan& scan) {
+  ++counters_.scans;
+  if (mode_ == Mode::kIdle || mode_ == Mode::kInvalid) return false;
+  if (scan.ranges.empty() || scan.ranges.size() != scan.thetas.size()) {
+    ++counters_.skipped_empty;
+    return false;
+  }
+  for (float r : scan.ranges) {
+    if (classify_range(r, 0.0, 1e30) == RayClass::kInvalid) ++counters_.invalid_rays;
+  }
+  const int64_t t = scan.end_time();
+  if (t <= last_scan_time_) {
+    ++counters_.skipped_out_of_order;
+    return false;
+  }
+  const auto gap = static_cast<int64_t>(params_.max_odometry_gap * 1e6);
+
+  if (mode_ == Mode::kMappingOnly) {
+    const auto p = external_.at(t, gap);
+    if (!p) {
+      ++counters_.skipped_no_pose;
+      return false;
+    }
+    const StampedPose cur{t, *p};
+    StampedPose prev = cur;
+    if (started_) {
+      prev = pose_;
+    } else if (const auto s = external_.at(scan.start_time(), gap)) {
+      prev = {scan.start_time(), *s};
+    }
+    map_scan(scan, prev, cur);
+    pose_ = cur;
+    started_ = true;
+    last_scan_time_ = t;
+    ++counters_.updates;
+    return true;
+  }
+
+  const auto odom = odometry_.at(t, gap);
+  if (!odom) {
+    ++counters_.skipped_no_pose;
+    return false;
+  }
+  const StampedPose cur_odom{t, *odom};
+  if (!started_) {
+    start_filter(initial_pose_);
+    action_.reset();
+    action_.update_odometry(cur_odom.pose);
+    pose_ = filter_pose_ = {t, initial_pose_};
+    // The first scan's own motion: odometry at its first ray, mapped onto the initial pose.
+    StampedPose prev_odom = cur_odom;
+    if (const auto s = odometry_.at(scan.start_time(), gap); s && scan.start_time() < t) {
+      prev_odom = {scan.start_time(), *s};
+    }
+    started_ = true;
+    last_scan_time_ = t;
+    ++counters_.updates;
+    if (relocalizing_) {
+      prev_odom_ = prev_odom;
+      run_filter(scan, prev_odom, cur_odom);
+    } else {
+      const StampedPose prev{prev_odom.utime, compose(initial_pose_, relative(cur_odom.pose, prev_odom.pose))};
+      map_scan(scan, prev, pose_);
+    }
+    prev_odom_ = cur_odom;
+    return true;
+  }
+  const StampedPose prev_pose = pose_;
+  run_filter(scan, prev_odom_, cur_odom);
+  map_scan(scan, prev_pose, pose_);
+  prev_odom_ = cur_odom;
+  last_scan_time_ = t;
+  ++counters_.updates;
+  return true;
+}
+
+void SlamSystem::run_filter(const LaserScan& scan, const StampedPose& odom_prev, const StampedPose& odom_cur) {
+  const int64_t t = odom_cur.utime;
+  const bool moved = action_.update_odometry(odom_cur.pose);
+  if (relocalizing_) {
+    const auto& rp = params_.relocalization;
+    sensor_.prepare_scan(scan, odom_prev, odom_cur);
+    if (sensor_.num_rays() == 0) return;
+    if (reloc_.updates == 0) reloc_.started = t;
+    if (reloc_.updates > 0) filter_.resample();
+    if (moved) filter_.predict(action_);
+    if (reloc_.updates > 0) filter_.jitter(rp.jitter_xy, rp.jitter_theta);
+    const double scale = std::max(1.0, rp.sigma_scale * std::pow(0.8, reloc_.updates));
+    filter_.weight(sensor_, scale);
+    ++reloc_.updates;
+    ++counters_.filter_updates;
+    const Spread spread = filter_.spread();
+    pose_ = filter_pose_ = {t, filter_.estimate()};
+    if (reloc_.updates >= rp.min_updates && scale <= 1.0 && spread.position < rp.converged_spread &&
+        spread.heading < rp.converged_heading_spread) {
+      reloc_.converged = true;
+      reloc_.utime = t;
+      reloc_.pose = pose_.pose;
+      relocalizing_ = false;
+      filter_.resample(params_.filter.num_particles);
+    }
+    return;
+  }
+  if (!moved) {
+    // Below the motion thresholds the filter waits; the pose follows odometry meanwhile.
+    pose_ = {t, compose(filter_pose_.pose, relative(action_.reference(), odom_cur.pose))};
+    return;
+  }
+  ++counters_.filter_updates;
+  filter_.resample();
+  filter_.predict(action_);
+  if (mode_ == Mode::kActionOnly) {
+    filter_.uniform_weights();
+    filter_pose_ = {t, filter_.estimate()};
+    pose_ = filter_pose_;
+    return;
+  }
+  sensor_.prepare_scan(scan, odom_prev, odom_cur);
+  if (sensor_.num_rays() > 0) {
+    filter_.weight(sensor_);
+  } else {
+    ++counters_.skipped_empty;
+    filter_.uniform_weights();
+  }
+  filter_pose_ = {t, filter_.estimate()};
+  pose_ = filter_pose_;
+  if (sensor_.num_rays() > 0 && (map_fixed_ || params_.filter.reinvigorate_in_slam) && mode_ != Mode::kActionOnly) {
+    quality_ = filter_.quality(sensor_);
+    if (quality_ < params_.filter.quality_threshold && map_fixed_) {
+      counters_.reinvigorations += filter_.reinvigorate(map_, params_.filter.reinvigorate_fraction) > 0 ? 1 : 0;
+    }
+  }
+}
+
+}  // namespace botlab::slam

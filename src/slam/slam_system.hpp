@@ -1,0 +1,133 @@
+#pragma once
+// The whole SLAM loop (report §II.C.3, Fig. 1) without any I/O: odometry and scans in, pose,
+// particles and map out. Modes are the real mbot_slam's (slam_status_t codes):
+//   kMappingOnly      poses come from outside (SLAM_POSE or TRUE_POSE of a log), only mapping
+//   kActionOnly       particles follow the action model only (no sensor model), mapping
+//   kLocalizationOnly particle filter on a fixed, given map
+//   kFullSlam         particle filter on the map being built, mapping with the estimate
+// Relocalization (report §II.E.2) is a phase of localization or full SLAM on a known map: 10,000
+// particles over free space, annealed sensor model, convergence when the weighted spread falls
+// below a bound; the pose is recorded and the filter continues with the normal particle count.
+//
+// Scans are processed at their end time t (last ray). Odometry and external poses are buffered
+// and interpolated at t; ready() tells a caller whether the buffer already covers t.
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/occupancy_grid.hpp"
+#include "slam/action_model.hpp"
+#include "slam/laser_scan.hpp"
+#include "slam/mapping.hpp"
+#include "slam/particle_filter.hpp"
+#include "slam/sensor_model.hpp"
+#include "slam/slam_params.hpp"
+
+namespace botlab::slam {
+
+enum class Mode : int { kInvalid = -1, kMappingOnly = 0, kActionOnly = 1, kLocalizationOnly = 2, kFullSlam = 3, kIdle = 99 };
+const char* mode_name(Mode mode);
+
+/// A time-ordered pose buffer with interpolation. Out-of-order and duplicate stamps are refused.
+class PoseBuffer {
+ public:
+  explicit PoseBuffer(size_t capacity = 20000) : capacity_(capacity) {}
+  /// False (and nothing stored) for a stamp not after the newest one or a non-finite pose.
+  bool add(const StampedPose& pose);
+  /// The pose at t, interpolated; nullopt if t is outside the buffer by more than max_gap_us.
+  std::optional<Pose2D> at(int64_t t, int64_t max_gap_us) const;
+  bool empty() const { return poses_.empty(); }
+  int64_t newest() const { return poses_.empty() ? INT64_MIN : poses_.back().utime; }
+  void clear() { poses_.clear(); }
+  size_t size() const { return poses_.size(); }
+
+ private:
+  size_t capacity_;
+  std::deque<StampedPose> poses_;
+};
+
+struct SlamCounters {
+  int64_t scans = 0;            // scans received
+  int64_t updates = 0;          // scans processed
+  int64_t filter_updates = 0;   // scans that ran the particle filter
+  int64_t skipped_no_pose = 0;  // no odometry / external pose near the scan's time
+  int64_t skipped_out_of_order = 0;  // scan time not after the previous scan
+  int64_t skipped_empty = 0;    // malformed scans (array sizes) or no usable ray
+  int64_t bad_ray_times = 0;    // scans whose per-ray times were unusable (no motion correction)
+  int64_t odometry_rejected = 0;  // out-of-order, duplicate or non-finite odometry
+  int64_t poses_rejected = 0;
+  int64_t reinvigorations = 0;
+  int64_t invalid_rays = 0;     // 0, NaN, inf or negative ranges seen
+};
+
+struct RelocalizationResult {
+  bool converged = false;
+  int64_t utime = 0;       // when it converged
+  int64_t started = 0;     // first scan of the relocalization
+  int updates = 0;
+  Pose2D pose;
+};
+
+class SlamSystem {
+ public:
+  /// Throws std::invalid_argument on absurd parameters.
+  SlamSystem(const SlamParams& params, Mode mode);
+
+  Mode mode() const { return mode_; }
+  /// Switches mode (MBOT_SYSTEM_RESET). Keeps map and pose if retain_pose, else restarts.
+  void reset(Mode mode, bool retain_pose);
+  /// A known map (localization-only, or full SLAM continuing on it). Throws on an empty grid.
+  void set_map(const OccupancyGrid& map);
+  void set_initial_pose(const Pose2D& pose);
+  /// The next scan starts a global relocalization on the current map (needs set_map first).
+  void request_relocalization();
+
+  bool add_odometry(const StampedPose& odometry);
+  /// Poses used by mapping-only (SLAM_POSE or TRUE_POSE).
+  bool add_external_pose(const StampedPose& pose);
+
+  /// True when the buffer the scan needs already reaches the scan's end time.
+  bool ready(const LaserScan& scan) const;
+  /// Processes a scan. Returns true if it produced a new pose.
+  bool process_scan(const LaserScan& scan);
+
+  const StampedPose& pose() const { return pose_; }
+  const OccupancyGrid& map() const { return map_; }
+  const std::vector<Particle>& particles() const { return filter_.particles(); }
+  const SlamCounters& counters() const { return counters_; }
+  double last_quality() const { return quality_; }
+  bool relocalizing() const { return relocalizing_; }
+  const RelocalizationResult& relocalization() const { return reloc_; }
+  const SlamParams& params() const { return params_; }
+
+ private:
+  void start_filter(const Pose2D& pose);
+  void run_filter(const LaserScan& scan, const StampedPose& odom_prev, const StampedPose& odom_cur);
+  void map_scan(const LaserScan& scan, const StampedPose& prev, const StampedPose& cur);
+
+  SlamParams params_;
+  Mode mode_;
+  OccupancyGrid map_;
+  bool map_fixed_ = false;
+  Mapper mapper_;
+  ActionModel action_;
+  SensorModel sensor_;
+  ParticleFilter filter_;
+  PoseBuffer odometry_;
+  PoseBuffer external_;
+  SlamCounters counters_;
+  Pose2D initial_pose_;
+  bool started_ = false;
+  bool reloc_requested_ = false;
+  bool relocalizing_ = false;
+  RelocalizationResult reloc_;
+  StampedPose pose_;
+  StampedPose prev_odom_;
+  StampedPose filter_pose_;   // the filter's estimate at the action model's reference odometry
+  int64_t last_scan_time_ = INT64_MIN;
+  double quality_ = 0.0;
+};
+
+}  // namespace botlab::slam

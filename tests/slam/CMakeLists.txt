@@ -1,0 +1,10 @@
+add_library(slam_test_support STATIC synthetic_world.cpp)
+target_include_directories(slam_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slam_test_support PUBLIC botlab_slam)
+botlab_target_defaults(slam_test_support)
+
+botlab_add_test(slam_test
+  SOURCES mapping_test.cpp action_model_test.cpp sensor_model_test.cpp particle_filter_test.cpp
+          slam_system_test.cpp
+  DEPS slam_test_support
+  LABEL unit)

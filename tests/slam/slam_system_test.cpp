@@ -1,0 +1,200 @@
+// SLAM on synthetic data: scans cast with botlab::cast_ray in a known world along a known
+// trajectory, with biased and noisy odometry.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "slam/evaluation.hpp"
+#include "slam/slam_system.hpp"
+#include "synthetic_world.hpp"
+
+namespace botlab::slam {
+namespace {
+
+using testing::make_log;
+using testing::make_world;
+using testing::SyntheticLog;
+using testing::SyntheticOptions;
+using testing::truth_at;
+
+constexpr double kCell = 0.025;
+
+SlamParams world_params() {
+  SlamParams p;
+  p.mapping.width_m = 8.0;
+  p.mapping.height_m = 8.0;
+  p.mapping.meters_per_cell = kCell;
+  p.mapping.origin_x = -4.0;
+  p.mapping.origin_y = -4.0;
+  p.filter.num_particles = 300;
+  return p;
+}
+
+struct Errors {
+  double rms_xy = 0, max_xy = 0, rms_theta = 0;
+  int n = 0;
+};
+
+Errors run(SlamSystem& slam, const SyntheticLog& log, bool feed_truth = false) {
+  size_t oi = 0, ti = 0;
+  Errors e;
+  double s2 = 0, t2 = 0;
+  for (const LaserScan& scan : log.scans) {
+    while (oi < log.odometry.size() && log.odometry[oi].utime <= scan.end_time() + 20000) slam.add_odometry(log.odometry[oi++]);
+    while (feed_truth && ti < log.truth.size() && log.truth[ti].utime <= scan.end_time() + 20000) slam.add_external_pose(log.truth[ti++]);
+    if (!slam.process_scan(scan)) continue;
+    const Pose2D truth = truth_at(log, slam.pose().utime);
+    const double d = distance(truth, slam.pose().pose);
+    const double a = angle_diff(truth.theta, slam.pose().pose.theta);
+    s2 += d * d;
+    t2 += a * a;
+    e.max_xy = std::max(e.max_xy, d);
+    ++e.n;
+  }
+  e.rms_xy = std::sqrt(s2 / std::max(1, e.n));
+  e.rms_theta = std::sqrt(t2 / std::max(1, e.n));
+  return e;
+}
+
+TEST(SlamSystem, MappingOnlyWithTruePosesReproducesTheWalls) {
+  const OccupancyGrid world = make_world(kCell);
+  SyntheticOptions o;
+  o.duration = 22.0;
+  const SyntheticLog log = make_log(world, o);
+  SlamSystem slam(world_params(), Mode::kMappingOnly);
+  run(slam, log, true);
+  const MapQuality q = map_quality(slam.map(), world);
+  EXPECT_GE(q.precision, 0.9);
+  EXPECT_GE(q.recall, 0.9);
+  EXPECT_GE(q.free_agreement, 0.95);
+  EXPECT_GT(q.true_observable, 500);
+  EXPECT_EQ(slam.counters().skipped_no_pose, 0);
+}
+
+TEST(SlamSystem, LocalizationOnTheKnownMapTracks) {
+  const OccupancyGrid world = make_world(kCell);
+  SyntheticOptions o;
+  const SyntheticLog log = make_log(world, o);
+  SlamSystem slam(world_params(), Mode::kLocalizationOnly);
+  slam.set_map(world);
+  slam.set_initial_pose(log.truth.front().pose);
+  const Errors e = run(slam, log);
+  EXPECT_GT(e.n, 100);
+  EXPECT_LT(e.rms_xy, 0.02);
+  EXPECT_LT(e.rms_theta, 1.0 * M_PI / 180);
+}
+
+TEST(SlamSystem, OdometryAloneDrifts) {  // the data is hard enough that the filter must work
+  const OccupancyGrid world = make_world(kCell);
+  const SyntheticLog log = make_log(world, SyntheticOptions{});
+  SlamSystem slam(world_params(), Mode::kActionOnly);
+  slam.set_initial_pose(log.truth.front().pose);
+  const Errors e = run(slam, log);
+  EXPECT_GT(e.max_xy, 0.1);
+}
+
+TEST(SlamSystem, FullSlamStaysWithinAFewCentimetres) {
+  const OccupancyGrid world = make_world(kCell);
+  SyntheticOptions o;
+  o.duration = 25.0;
+  const SyntheticLog log = make_log(world, o);
+  SlamSystem slam(world_params(), Mode::kFullSlam);
+  slam.set_initial_pose(log.truth.front().pose);
+  const Errors e = run(slam, log);
+  EXPECT_LT(e.rms_xy, 0.04);
+  EXPECT_LT(e.max_xy, 0.10);
+  EXPECT_LT(e.rms_theta, 1.5 * M_PI / 180);
+}
+
+TEST(SlamSystem, RelocalizationFindsThePose) {
+  const OccupancyGrid world = make_world(kCell);
+  SyntheticOptions o;
+  o.duration = 10.0;
+  const SyntheticLog log = make_log(world, o);
+  SlamParams p = world_params();
+  SlamSystem slam(p, Mode::kLocalizationOnly);
+  slam.set_map(world);
+  slam.request_relocalization();
+  run(slam, log);
+  ASSERT_TRUE(slam.relocalization().converged);
+  const Pose2D truth = truth_at(log, slam.relocalization().utime);
+  EXPECT_LT(distance(truth, slam.relocalization().pose), 0.05);
+  EXPECT_LT(std::abs(angle_diff(truth.theta, slam.relocalization().pose.theta)), 3 * M_PI / 180);
+  const Pose2D end_truth = truth_at(log, slam.pose().utime);
+  EXPECT_LT(distance(end_truth, slam.pose().pose), 0.05);
+}
+
+TEST(SlamSystem, ReplayIsDeterministic) {
+  const OccupancyGrid world = make_world(kCell);
+  SyntheticOptions o;
+  o.duration = 6.0;
+  const SyntheticLog log = make_log(world, o);
+  SlamSystem a(world_params(), Mode::kFullSlam), b(world_params(), Mode::kFullSlam);
+  run(a, log);
+  run(b, log);
+  EXPECT_EQ(a.pose().pose.x, b.pose().pose.x);
+  EXPECT_EQ(a.pose().pose.theta, b.pose().pose.theta);
+  EXPECT_EQ(a.map().cells(), b.map().cells());
+}
+
+TEST(SlamSystem, BadInputIsCountedNotFatal) {
+  const OccupancyGrid world = make_world(kCell);
+  SyntheticOptions o;
+  o.duration = 3.0;
+  const SyntheticLog log = make_log(world, o);
+  SlamSystem slam(world_params(), Mode::kFullSlam);
+  // No odometry yet: scans are skipped.
+  EXPECT_FALSE(slam.process_scan(log.scans[0]));
+  EXPECT_EQ(slam.counters().skipped_no_pose, 1);
+  for (const auto& od : log.odometry) slam.add_odometry(od);
+  EXPECT_FALSE(slam.add_odometry(log.odometry[3]));  // duplicate / out of order
+  EXPECT_FALSE(slam.add_odometry({log.odometry.back().utime + 1, {NAN, 0, 0}}));
+  EXPECT_EQ(slam.counters().odometry_rejected, 2);
+  EXPECT_TRUE(slam.process_scan(log.scans[1]));
+  EXPECT_FALSE(slam.process_scan(log.scans[1]));  // same timestamp again
+  EXPECT_FALSE(slam.process_scan(log.scans[0]));  // older
+  EXPECT_EQ(slam.counters().skipped_out_of_order, 2);
+  LaserScan garbage = log.scans[2];
+  for (size_t i = 0; i < garbage.ranges.size(); ++i) {
+    garbage.ranges[i] = i % 3 == 0 ? NAN : (i % 3 == 1 ? -5.0f : std::numeric_limits<float>::infinity());
+  }
+  EXPECT_TRUE(slam.process_scan(garbage));
+  EXPECT_GT(slam.counters().invalid_rays, 0);
+  LaserScan mismatched = log.scans[3];
+  mismatched.thetas.pop_back();
+  EXPECT_FALSE(slam.process_scan(mismatched));
+  EXPECT_EQ(slam.counters().skipped_empty, 1);
+  EXPECT_TRUE(slam.process_scan(log.scans[4]));
+  EXPECT_TRUE(std::isfinite(slam.pose().pose.x));
+  for (int8_t v : slam.map().cells()) ASSERT_GE(v, -128);
+}
+
+TEST(SlamParams, AbsurdValuesAreClearErrors) {
+  SlamParams p;
+  p.filter.num_particles = 0;
+  EXPECT_THROW(SlamSystem(p, Mode::kFullSlam), std::invalid_argument);
+  p = SlamParams{};
+  p.mapping.meters_per_cell = -1;
+  EXPECT_THROW(SlamSystem(p, Mode::kFullSlam), std::invalid_argument);
+  p = SlamParams{};
+  p.mapping.width_m = 1e6;
+  EXPECT_THROW(SlamSystem(p, Mode::kFullSlam), std::invalid_argument);
+  p = SlamParams{};
+  p.sensor.sigma_hit = 0;
+  EXPECT_THROW(SlamSystem(p, Mode::kFullSlam), std::invalid_argument);
+  p = SlamParams{};
+  p.sensor.ray_stride = 0;
+  EXPECT_THROW(SlamSystem(p, Mode::kFullSlam), std::invalid_argument);
+  p = SlamParams{};
+  p.mapping.hit_odds = 500;
+  try {
+    SlamSystem s(p, Mode::kFullSlam);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("hit_odds"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace botlab::slam

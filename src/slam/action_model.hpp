@@ -3,7 +3,9 @@
 // split into rot1, trans, rot2; each particle samples them with standard deviations
 // k1|rot1|, k2|trans|, k1|rot2|. Driving backwards is recognised (the heading of travel is
 // opposite to the robot heading): rot1 is then measured against the reversed direction and
-// trans is negative, so a reversing robot does not sample two half-turns.
+// trans is negative, so a reversing robot does not sample two half-turns. Beyond the report:
+// floors on the standard deviations and an optional isotropic position noise (sigma_xy) for
+// robots whose odometry errs sideways (e.g. a lidar off the rotation centre).
 #include <random>
 
 #include "common/pose2d.hpp"
@@ -42,7 +44,12 @@ class ActionModel {
     noisy.rot1 = delta_.rot1 + sigma_rot1_ * normal_(rng);
     noisy.trans = delta_.trans + sigma_trans_ * normal_(rng);
     noisy.rot2 = delta_.rot2 + sigma_rot2_ * normal_(rng);
-    return apply_motion(pose, noisy);
+    Pose2D out = apply_motion(pose, noisy);
+    if (params_.sigma_xy > 0.0) {
+      out.x += params_.sigma_xy * normal_(rng);
+      out.y += params_.sigma_xy * normal_(rng);
+    }
+    return out;
   }
   double sigma_rot1() const { return sigma_rot1_; }
   double sigma_trans() const { return sigma_trans_; }

@@ -42,6 +42,7 @@ struct ActionModelParams {
   double min_theta = 0.01;  // rad; ... and this rotation
   double min_sigma_trans = 0.005;  // m; noise floor on translation (0 = pure report model)
   double min_sigma_rot = 0.01;    // rad; noise floor on rotations (0 = pure report model)
+  double sigma_xy = 0.0;          // m; extra isotropic position noise per update (0 = report model)
 
   template <class V>
   void visit(V& v) {
@@ -51,6 +52,7 @@ struct ActionModelParams {
     v("min_theta", min_theta, "angular threshold for a motion update (rad)");
     v("min_sigma_trans", min_sigma_trans, "floor on the translation std dev (m)");
     v("min_sigma_rot", min_sigma_rot, "floor on the rotation std devs (rad)");
+    v("sigma_xy", sigma_xy, "extra isotropic position noise per motion update (m)");
   }
 };
 

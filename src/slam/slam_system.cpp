@@ -57,7 +57,7 @@ void validate(const SlamParams& p) {
   if (!std::isfinite(m.origin_x) || !std::isfinite(m.origin_y)) fail("mapping.origin must be finite");
   const auto& a = p.action;
   if (!(a.k1 >= 0.0) || !(a.k2 >= 0.0) || !(a.min_dist >= 0.0) || !(a.min_theta >= 0.0) || !(a.min_sigma_rot >= 0.0) ||
-      !(a.min_sigma_trans >= 0.0))
+      !(a.min_sigma_trans >= 0.0) || !(a.sigma_xy >= 0.0))
     fail("action: k1, k2, min_dist, min_theta and the sigma floors must be >= 0");
   const auto& s = p.sensor;
   if (!(s.sigma_hit > 0.0)) fail("sensor.sigma_hit must be > 0");

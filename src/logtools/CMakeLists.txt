@@ -1,0 +1,7 @@
+# Log tools: CARMEN -> LCM conversion and LCM log statistics.
+botlab_library(botlab_logtools
+  SOURCES carmen.cpp log_stats.cpp
+  PUBLIC_DEPS botlab_common
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+botlab_executable(carmen2lcm SOURCES apps/carmen2lcm_main.cpp DEPS botlab_logtools)
+botlab_executable(log_info SOURCES apps/log_info_main.cpp DEPS botlab_logtools)

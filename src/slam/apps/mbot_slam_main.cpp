@@ -1,0 +1,441 @@
+// mbot_slam: particle-filter SLAM as an LCM process (REFERENCE.md §5 flags and modes), or, with
+// --replay LOG, deterministic offline processing of an LCM log as fast as the machine allows.
+#include <mbot_lcm_msgs/mbot_slam_reset_t.hpp>
+#include <mbot_lcm_msgs/occupancy_grid_t.hpp>
+#include <mbot_lcm_msgs/particles_t.hpp>
+#include <mbot_lcm_msgs/slam_status_t.hpp>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <optional>
+#include <sstream>
+
+#include "common/channels.hpp"
+#include "common/cli.hpp"
+#include "common/conversions.hpp"
+#include "common/grid_image.hpp"
+#include "common/lcm_bus.hpp"
+#include "common/lcm_log.hpp"
+#include "common/map_file.hpp"
+#include "common/params.hpp"
+#include "common/time.hpp"
+#include "slam/evaluation.hpp"
+#include "slam/grid_crop.hpp"
+#include "slam_runner.hpp"
+
+namespace {
+
+using namespace botlab;
+using namespace botlab::slam;
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+
+struct Options {
+  bool mapping_only = false, action_only = false, localization_only = false;
+  bool random_initial_pos = false, listen_for_mode = false;
+  std::string map_file, replay_log, output_dir = "out/slam", lcm_url, save_map, pose_channel = "auto";
+  std::string initial_pose_text, relocalization_file;
+  bool initial_pose_from_truth = false, continue_in_slam = false, quiet = false;
+  int particles_every = 0;
+  std::optional<int> num_particles, hit_odds, miss_odds;
+};
+
+Mode mode_of(const Options& o) {
+  if (o.mapping_only) return Mode::kMappingOnly;
+  if (o.action_only) return Mode::kActionOnly;
+  if (o.localization_only) return Mode::kLocalizationOnly;
+  return Mode::kFullSlam;
+}
+
+Mode mode_from_code(int code) {
+  switch (code) {
+    case 0: return Mode::kMappingOnly;
+    case 1: return Mode::kActionOnly;
+    case 2: return Mode::kLocalizationOnly;
+    case 3: return Mode::kFullSlam;
+    case 99: return Mode::kIdle;
+    default: return Mode::kInvalid;
+  }
+}
+
+Pose2D parse_pose(const std::string& text) {
+  std::istringstream in(text);
+  Pose2D p;
+  char sep;
+  if (!(in >> p.x)) throw std::invalid_argument("--initial-pose: expected 'x,y,theta', got '" + text + "'");
+  if (in.peek() == ',') in >> sep;
+  if (!(in >> p.y)) throw std::invalid_argument("--initial-pose: expected 'x,y,theta', got '" + text + "'");
+  if (in.peek() == ',') in >> sep;
+  if (!(in >> p.theta)) throw std::invalid_argument("--initial-pose: expected 'x,y,theta', got '" + text + "'");
+  return p;
+}
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+void write_relocalization(const std::string& path, const RelocalizationResult& r) {
+  if (path.empty() || !r.converged) return;
+  char line[200];
+  std::snprintf(line, sizeof line, "%.6f %.6f %.6f %.6f\n", r.utime * 1e-6, r.pose.x, r.pose.y, r.pose.theta);
+  write_text(path, line);
+}
+
+mbot_lcm_msgs::particles_t particles_message(const SlamSystem& slam) {
+  mbot_lcm_msgs::particles_t msg;
+  msg.utime = slam.pose().utime;
+  const auto& ps = slam.particles();
+  msg.num_particles = static_cast<int32_t>(ps.size());
+  msg.particles.resize(ps.size());
+  for (size_t i = 0; i < ps.size(); ++i) {
+    msg.particles[i].pose = to_lcm(ps[i].pose, msg.utime);
+    msg.particles[i].parent_pose = to_lcm(ps[i].parent, msg.utime);
+    msg.particles[i].weight = ps[i].weight;
+  }
+  return msg;
+}
+
+void configure(SlamSystem& slam, const Options& o, const std::optional<OccupancyGrid>& map) {
+  if (map) slam.set_map(*map);
+  if (!o.initial_pose_text.empty()) slam.set_initial_pose(parse_pose(o.initial_pose_text));
+  if (o.random_initial_pos) slam.request_relocalization();
+}
+
+// ---------------------------------------------------------------------------------------------
+int run_replay(const Options& o, const SlamParams& params, const std::optional<OccupancyGrid>& map) {
+  namespace fs = std::filesystem;
+  // Pass 1: which channels exist, and ground truth for the initial pose.
+  std::map<std::string, int64_t> channel_counts;
+  std::vector<StampedPose> truth;
+  int64_t first_lidar = -1, last_time = 0, first_time = -1;
+  {
+    LogReader reader(o.replay_log);
+    while (auto ev = reader.next()) {
+      ++channel_counts[ev->channel];
+      if (first_time < 0) first_time = ev->timestamp;
+      last_time = ev->timestamp;
+      if (ev->channel == channels::kTruePose) {
+        if (auto m = ev->decode<mbot_lcm_msgs::pose2D_t>()) {
+          if (truth.empty() || m->utime > truth.back().utime) truth.push_back(stamped(*m));
+        }
+      } else if (ev->channel == channels::kLidar && first_lidar < 0) {
+        if (auto m = ev->decode<mbot_lcm_msgs::lidar_t>()) first_lidar = scan_from_lcm(*m).end_time();
+      }
+    }
+  }
+  const Mode mode = mode_of(o);
+  if (channel_counts[channels::kLidar] == 0) {
+    std::fprintf(stderr, "mbot_slam: %s has no %s messages: nothing to do\n", o.replay_log.c_str(), channels::kLidar);
+    return 2;
+  }
+  std::string pose_channel = o.pose_channel;
+  if (mode == Mode::kMappingOnly) {
+    if (pose_channel == "auto") pose_channel = channel_counts[channels::kSlamPose] > 0 ? channels::kSlamPose : channels::kTruePose;
+    if (channel_counts[pose_channel] == 0) {
+      std::fprintf(stderr, "mbot_slam: --mapping-only needs poses, but %s has no %s messages\n", o.replay_log.c_str(),
+                   pose_channel.c_str());
+      return 2;
+    }
+  } else if (channel_counts[channels::kOdometry] == 0) {
+    std::fprintf(stderr, "mbot_slam: %s has no %s messages: %s needs odometry\n", o.replay_log.c_str(),
+                 channels::kOdometry, mode_name(mode));
+    return 2;
+  }
+
+  SlamRunner runner(params, mode);
+  runner.snapshot_every = o.particles_every;
+  configure(runner.slam(), o, map);
+  if (o.initial_pose_from_truth) {
+    if (truth.empty()) {
+      std::fprintf(stderr, "mbot_slam: --initial-pose-from-truth: the log has no %s\n", channels::kTruePose);
+      return 2;
+    }
+    std::optional<Pose2D> p;
+    for (size_t i = 1; i < truth.size() && !p; ++i) {
+      if (truth[i].utime >= first_lidar) p = interpolate(truth[i - 1], truth[i], first_lidar);
+    }
+    runner.slam().set_initial_pose(p ? *p : truth.front().pose);
+  }
+  bool switched = false;
+  runner.on_update = [&](const SlamSystem& s) {
+    if (!switched && s.relocalization().converged) {
+      switched = true;
+      write_relocalization(o.relocalization_file, s.relocalization());
+      if (o.continue_in_slam) runner.slam().reset(Mode::kFullSlam, true);
+    }
+  };
+
+  // Pass 2: the replay itself.
+  std::map<std::string, int64_t> decode_failures;
+  const bool tty = isatty(STDERR_FILENO) != 0 && !o.quiet;
+  LogReader reader(o.replay_log);
+  Stopwatch wall;
+  int64_t events = 0;
+  int last_percent = -1;
+  while (auto ev = reader.next()) {
+    ++events;
+    const std::string& ch = ev->channel;
+    if (ch == channels::kLidar) {
+      auto m = ev->decode<mbot_lcm_msgs::lidar_t>();
+      if (!m) {
+        ++decode_failures[ch];
+        continue;
+      }
+      runner.on_lidar(*m);
+    } else if (ch == channels::kOdometry && mode != Mode::kMappingOnly) {
+      auto m = ev->decode<mbot_lcm_msgs::pose2D_t>();
+      if (!m) {
+        ++decode_failures[ch];
+        continue;
+      }
+      runner.on_odometry(*m);
+    } else if (mode == Mode::kMappingOnly && ch == pose_channel) {
+      auto m = ev->decode<mbot_lcm_msgs::pose2D_t>();
+      if (!m) {
+        ++decode_failures[ch];
+        continue;
+      }
+      runner.on_external_pose(*m);
+    }
+    if (tty && (events & 255) == 0) {
+      const int percent = static_cast<int>(100.0 * reader.position() / std::max<int64_t>(1, reader.file_size()));
+      if (percent != last_percent) {
+        last_percent = percent;
+        std::fprintf(stderr, "\r[%-50s] %3d%%", std::string(static_cast<size_t>(percent / 2), '#').c_str(), percent);
+      }
+    }
+  }
+  runner.flush();
+  const double wall_s = wall.elapsed_seconds();
+  if (tty) std::fprintf(stderr, "\r[%-50s] 100%%\n", std::string(50, '#').c_str());
+
+  fs::create_directories(o.output_dir);
+  const fs::path out(o.output_dir);
+  const SlamSystem& slam = runner.slam();
+  save_map_file((out / "map.map").string(), slam.map());
+  {
+    const OccupancyGrid shown = crop_to_observed(slam.map());
+    viz::GridImage img(shown, shown.width() > 1200 ? 1 : 2);
+    std::vector<Point2> path;
+    for (const auto& p : runner.trajectory()) path.push_back({p.pose.x, p.pose.y});
+    img.draw_path(path, viz::kBlue, 1);
+    img.save((out / "map.png").string());
+  }
+  write_text(out / "trajectory.tum", to_tum(runner.trajectory()));
+  if (!runner.snapshots().empty()) {
+    std::ostringstream ps;
+    ps << "# utime x y theta weight\n";
+    for (const auto& snap : runner.snapshots()) {
+      for (const auto& p : snap.particles) ps << snap.utime << ' ' << p.pose.x << ' ' << p.pose.y << ' ' << p.pose.theta << ' ' << p.weight << '\n';
+    }
+    write_text(out / "particles.txt", ps.str());
+  }
+  write_relocalization(o.relocalization_file.empty() ? (out / "relocalized_pose.txt").string() : o.relocalization_file,
+                       slam.relocalization());
+
+  const auto& times = runner.update_seconds();
+  std::vector<double> sorted = times;
+  std::sort(sorted.begin(), sorted.end());
+  const double mean = times.empty() ? 0.0 : std::accumulate(times.begin(), times.end(), 0.0) / times.size();
+  const auto& c = slam.counters();
+  const double log_s = (last_time - first_time) * 1e-6;
+  nlohmann::json j;
+  j["log"] = o.replay_log;
+  j["mode"] = mode_name(mode);
+  j["num_particles"] = params.filter.num_particles;
+  j["updates"] = c.updates;
+  j["filter_updates"] = c.filter_updates;
+  j["scans"] = c.scans;
+  j["update_time_s"] = {{"mean", mean},
+                        {"median", sorted.empty() ? 0.0 : sorted[sorted.size() / 2]},
+                        {"p95", sorted.empty() ? 0.0 : sorted[std::min(sorted.size() - 1, sorted.size() * 95 / 100)]},
+                        {"max", sorted.empty() ? 0.0 : sorted.back()}};
+  j["log_duration_s"] = log_s;
+  j["wall_time_s"] = wall_s;
+  j["speed_vs_real_time"] = wall_s > 0 ? log_s / wall_s : 0.0;
+  nlohmann::json dropped;
+  dropped["decode_failures"] = decode_failures;
+  dropped["scans_without_pose"] = c.skipped_no_pose;
+  dropped["scans_out_of_order"] = c.skipped_out_of_order;
+  dropped["scans_empty_or_malformed"] = c.skipped_empty;
+  dropped["scans_with_bad_ray_times"] = c.bad_ray_times;
+  dropped["odometry_rejected"] = c.odometry_rejected;
+  dropped["poses_rejected"] = c.poses_rejected;
+  dropped["invalid_rays"] = c.invalid_rays;
+  dropped["scans_forced_before_odometry"] = runner.scans_forced;
+  dropped["log_truncated"] = reader.truncated();
+  j["dropped"] = dropped;
+  j["reinvigorations"] = c.reinvigorations;
+  j["channels"] = channel_counts;
+  if (o.random_initial_pos) {
+    const auto& r = slam.relocalization();
+    j["relocalization"] = {{"converged", r.converged},
+                           {"updates", r.updates},
+                           {"seconds_of_log", r.converged ? (r.utime - r.started) * 1e-6 : -1.0},
+                           {"utime", r.utime},
+                           {"pose", {r.pose.x, r.pose.y, r.pose.theta}}};
+  }
+  write_text(out / "report.json", j.dump(2) + "\n");
+  if (!o.quiet) {
+    std::printf("mbot_slam replay: %s, %s, %lld updates, %.2f ms per update (mean), %.1fx real time\n",
+                o.replay_log.c_str(), mode_name(mode), static_cast<long long>(c.updates), mean * 1e3,
+                wall_s > 0 ? log_s / wall_s : 0.0);
+    std::printf("  wrote %s/{map.map,map.png,trajectory.tum,report.json}\n", o.output_dir.c_str());
+  }
+  return 0;
+}
+
+// ---------------------------------------------------------------------------------------------
+int run_live(const Options& o, const SlamParams& params, std::optional<OccupancyGrid> map) {
+  LcmBus bus(resolve_lcm_url(o.lcm_url));
+  Mode mode = o.listen_for_mode ? Mode::kIdle : mode_of(o);
+  std::string map_path = o.map_file;
+  SlamRunner runner(params, mode);
+  configure(runner.slam(), o, map);
+  int64_t last_map = 0;
+  const auto map_period = static_cast<int64_t>(params.map_publish_period * 1e6);
+  bool recorded = false;
+  runner.on_update = [&](const SlamSystem& s) {
+    bus.publish(channels::kSlamPose, to_lcm(s.pose().pose, s.pose().utime));
+    if (s.mode() != Mode::kMappingOnly) bus.publish(channels::kSlamParticles, particles_message(s));
+    if (!recorded && s.relocalization().converged) {
+      recorded = true;
+      write_relocalization(o.relocalization_file.empty() ? "relocalized_pose.txt" : o.relocalization_file, s.relocalization());
+      if (o.continue_in_slam) runner.slam().reset(Mode::kFullSlam, true);
+    }
+  };
+  bus.subscribe<mbot_lcm_msgs::pose2D_t>(channels::kOdometry, [&](const mbot_lcm_msgs::pose2D_t& m) { runner.on_odometry(m); });
+  bus.subscribe<mbot_lcm_msgs::lidar_t>(channels::kLidar, [&](const mbot_lcm_msgs::lidar_t& m) { runner.on_lidar(m); });
+  const std::string pose_channel = o.pose_channel == "auto" ? channels::kSlamPose : o.pose_channel;
+  bus.subscribe<mbot_lcm_msgs::pose2D_t>(pose_channel, [&](const mbot_lcm_msgs::pose2D_t& m) {
+    if (runner.slam().mode() == Mode::kMappingOnly) runner.on_external_pose(m);
+  });
+  int64_t resets_rejected = 0;
+  bus.subscribe<mbot_lcm_msgs::mbot_slam_reset_t>(channels::kSystemReset, [&](const mbot_lcm_msgs::mbot_slam_reset_t& m) {
+    const Mode next = mode_from_code(m.slam_mode);
+    if (next == Mode::kInvalid) {
+      ++resets_rejected;
+      std::fprintf(stderr, "mbot_slam: MBOT_SYSTEM_RESET with unknown slam_mode %d ignored\n", m.slam_mode);
+      return;
+    }
+    if (!m.slam_map_location.empty()) {
+      try {
+        map = load_map_file(m.slam_map_location);
+        map_path = m.slam_map_location;
+      } catch (const std::exception& e) {
+        ++resets_rejected;
+        std::fprintf(stderr, "mbot_slam: reset refused: %s\n", e.what());
+        return;
+      }
+    }
+    if (next == Mode::kLocalizationOnly && !map) {
+      ++resets_rejected;
+      std::fprintf(stderr, "mbot_slam: reset to localization_only needs a map\n");
+      return;
+    }
+    if (m.retain_pose) {
+      runner.slam().reset(next, true);
+      if (!m.slam_map_location.empty()) runner.slam().set_map(*map);
+    } else {
+      runner.rebuild(next);
+      if (map && (next == Mode::kLocalizationOnly || !m.slam_map_location.empty())) runner.slam().set_map(*map);
+    }
+    std::fprintf(stderr, "mbot_slam: mode %s\n", mode_name(next));
+  });
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  int64_t last_status = 0;
+  std::fprintf(stderr, "mbot_slam: %s on %s\n", mode_name(runner.slam().mode()), resolve_lcm_url(o.lcm_url).c_str());
+  while (!g_stop) {
+    bus.handle_timeout(100);
+    const int64_t now = now_utime();
+    if (now - last_status >= 1'000'000) {
+      last_status = now;
+      mbot_lcm_msgs::slam_status_t st;
+      st.utime = now;
+      st.slam_mode = static_cast<int32_t>(runner.slam().mode());
+      st.map_path = map_path;
+      bus.publish(channels::kSlamStatus, st);
+    }
+    if (now - last_map >= map_period && runner.slam().mode() != Mode::kIdle) {
+      last_map = now;
+      const auto msg = to_lcm(runner.slam().map(), now);
+      bus.publish(channels::kSlamMap, msg);
+    }
+  }
+  if (!o.save_map.empty()) save_map_file(o.save_map, runner.slam().map());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"mbot_slam: particle-filter SLAM (live on LCM, or --replay LOG)"};
+  Options o;
+  SlamParams params;
+  botlab::params::Binder binder(app);
+  binder.bind("slam", params);
+  add_lcm_url_option(app, o.lcm_url);
+  auto* mo = app.add_flag("--mapping-only", o.mapping_only, "map with poses from SLAM_POSE (or TRUE_POSE) of the log/bus");
+  auto* ao = app.add_flag("--action-only", o.action_only, "particles follow odometry only (no sensor model)");
+  auto* lo = app.add_flag("--localization-only", o.localization_only, "localize on --map FILE, do not map");
+  mo->excludes(ao)->excludes(lo);
+  ao->excludes(lo);
+  app.add_option("--map", o.map_file, "a .map file to localize on (or to continue SLAM on)");
+  app.add_option("--num-particles", o.num_particles, "number of particles (default 1000)");
+  app.add_option("--hit-odds", o.hit_odds, "log-odds added where a ray ends (default 3)");
+  app.add_option("--miss-odds", o.miss_odds, "log-odds removed along a ray (default 2)");
+  app.add_flag("--random-initial-pos", o.random_initial_pos, "relocalize: start with particles over the map's free space");
+  app.add_flag("--listen-for-mode", o.listen_for_mode, "stay idle until MBOT_SYSTEM_RESET sets a mode");
+  app.add_option("--replay", o.replay_log, "process this LCM log offline, deterministically, as fast as possible");
+  app.add_option("--output-dir", o.output_dir, "replay output directory (map.map, map.png, trajectory.tum, report.json)");
+  app.add_option("--initial-pose", o.initial_pose_text, "initial pose 'x,y,theta' (default 0,0,0)");
+  app.add_flag("--initial-pose-from-truth", o.initial_pose_from_truth, "replay: start at TRUE_POSE at the first scan");
+  app.add_option("--pose-channel", o.pose_channel, "mapping-only pose source: SLAM_POSE, TRUE_POSE or auto");
+  app.add_option("--save-map", o.save_map, "live: save the map here on exit");
+  app.add_option("--relocalization-output", o.relocalization_file, "text file for the relocalized pose");
+  app.add_flag("--continue-in-slam", o.continue_in_slam, "after relocalization switch to full SLAM (default: localization)");
+  app.add_option("--particles-every", o.particles_every, "replay: keep the particles every n-th update (particles.txt)");
+  app.add_flag("--quiet", o.quiet, "no progress or summary output");
+  try {
+    app.parse(argc, argv);
+    if (!binder.apply()) return 0;
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mbot_slam: %s\n", e.what());
+    return 2;
+  }
+  if (o.num_particles) params.filter.num_particles = *o.num_particles;
+  if (o.hit_odds) params.mapping.hit_odds = *o.hit_odds;
+  if (o.miss_odds) params.mapping.miss_odds = *o.miss_odds;
+  try {
+    validate(params);
+    std::optional<OccupancyGrid> map;
+    if (!o.map_file.empty()) map = load_map_file(o.map_file);
+    if (o.localization_only && !map && !o.listen_for_mode) {
+      std::fprintf(stderr, "mbot_slam: --localization-only needs --map FILE\n");
+      return 2;
+    }
+    if (o.random_initial_pos && !map) {
+      std::fprintf(stderr, "mbot_slam: --random-initial-pos needs --map FILE\n");
+      return 2;
+    }
+    if (!o.replay_log.empty()) return run_replay(o, params, map);
+    return run_live(o, params, map);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mbot_slam: %s\n", e.what());
+    return 2;
+  }
+}

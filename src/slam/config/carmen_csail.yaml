@@ -1,10 +1,5 @@
 # mbot_slam settings for mit-csail.clf: as carmen.yaml (tuned on the Intel subset) but with a narrower
 # proposal, because this log has every scan (4.7 Hz, a few cm between scans).
-# metres; scans far apart: the Intel subset moves ~0.7 m and ~23° between scans). Pass with
-# --config. Against the MBot defaults: a bigger, coarser grid; rays used up to 20 m and
-# no-return readings (81.9 m) not traced; one hit above the occupancy threshold (the scans are
-# too sparse for 7 hits of 3); a broad proposal, because raw odometry errs by centimetres and
-# degrees per step and the laser is off the rotation centre.
 slam:
   mapping:
     width_m: 120.0

@@ -105,12 +105,13 @@ void ParticleFilter::jitter(double sigma_xy, double sigma_theta) {
   }
 }
 
-void ParticleFilter::weight(const SensorModel& sensor, double sigma_scale) {
+void ParticleFilter::weight(const SensorModel& sensor, double sigma_scale, bool accumulate) {
   const size_t n = particles_.size();
   log_w_.resize(n);
   double best = -std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < n; ++i) {
-    const double l = sensor.log_likelihood(particles_[i].pose, sigma_scale);
+    double l = sensor.log_likelihood(particles_[i].pose, sigma_scale);
+    if (accumulate) l += particles_[i].weight > 0.0 ? std::log(particles_[i].weight) : -std::numeric_limits<double>::infinity();
     log_w_[i] = std::isfinite(l) ? l : -std::numeric_limits<double>::infinity();
     best = std::max(best, log_w_[i]);
   }

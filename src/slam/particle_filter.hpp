@@ -51,8 +51,9 @@ class ParticleFilter {
   void predict(const ActionModel& action);
   /// Adds zero-mean Gaussian noise to every particle (roughening for global localization).
   void jitter(double sigma_xy, double sigma_theta);
-  /// New weights from the sensor model's prepared scan, normalised (log-sum-exp).
-  void weight(const SensorModel& sensor, double sigma_scale = 1.0);
+  /// New weights from the sensor model's prepared scan, normalised (log-sum-exp). With
+  /// `accumulate` the old weights are kept as a prior (used when resampling was skipped).
+  void weight(const SensorModel& sensor, double sigma_scale = 1.0, bool accumulate = false);
   /// Sets all weights equal (action-only mode).
   void uniform_weights();
 

@@ -40,8 +40,8 @@ struct ActionModelParams {
   double k2 = 0.005;        // translational noise per unit of translation
   double min_dist = 0.01;   // m; no update below this translation ...
   double min_theta = 0.01;  // rad; ... and this rotation
-  double min_sigma_trans = 0.005;  // m; noise floor on translation (0 = pure report model)
-  double min_sigma_rot = 0.01;    // rad; noise floor on rotations (0 = pure report model)
+  double min_sigma_trans = 0.002;  // m; noise floor on translation (0 = pure report model)
+  double min_sigma_rot = 0.005;   // rad; noise floor on rotations (0 = pure report model)
   double sigma_xy = 0.0;          // m; extra isotropic position noise per update (0 = report model)
 
   template <class V>
@@ -63,7 +63,7 @@ struct SensorModelParams {
   int search_range = 10;      // cells; nearest obstacle searched within this radius
   double far_distance = 0.3;  // m, the distance used when nothing lies within search_range
   int ray_stride = 1;         // use every n-th ray
-  double likelihood_scale = 1.0;  // multiplies the log-likelihood (1 = eq. 31 exactly)
+  double likelihood_scale = 0.01;  // multiplies the log-likelihood (1 = eq. 31 exactly; tuned on drive_maze)
 
   template <class V>
   void visit(V& v) {
@@ -85,6 +85,7 @@ struct ParticleFilterParams {
   double reinvigorate_fraction = 0.1;  // share of particles re-drawn in free space
   bool reinvigorate_in_slam = false;   // full SLAM's map is incomplete: reinvigoration off there
   double estimate_radius = 0.3;  // m; the pose is the weighted mean of particles this close to the best
+  double resample_threshold = 0.5;  // resample when N_eff / N is below this (1 = every update, as in the report)
 
   template <class V>
   void visit(V& v) {
@@ -95,6 +96,7 @@ struct ParticleFilterParams {
     v("reinvigorate_fraction", reinvigorate_fraction, "share of particles redrawn in free space");
     v("reinvigorate_in_slam", reinvigorate_in_slam, "also reinvigorate during full SLAM");
     v("estimate_radius", estimate_radius, "radius around the best particle for the pose mean (m)");
+    v("resample_threshold", resample_threshold, "resample when N_eff/N drops below this (1 = always)");
   }
 };
 

@@ -69,6 +69,7 @@ void validate(const SlamParams& p) {
   if (f.num_particles < 1 || f.num_particles > 1000000) fail("filter.num_particles must be in 1..1000000");
   if (!(f.reinvigorate_fraction >= 0.0 && f.reinvigorate_fraction <= 1.0)) fail("filter.reinvigorate_fraction must be in 0..1");
   if (!(f.estimate_radius > 0.0)) fail("filter.estimate_radius must be > 0");
+  if (!(f.resample_threshold >= 0.0 && f.resample_threshold <= 1.0)) fail("filter.resample_threshold must be in 0..1");
   const auto& r = p.relocalization;
   if (r.num_particles < 1 || r.num_particles > 1000000) fail("relocalization.num_particles must be in 1..1000000");
   if (!(r.sigma_scale >= 1.0) || !(r.converged_spread > 0.0) || !(r.converged_heading_spread > 0.0))
@@ -266,7 +267,9 @@ void SlamSystem::run_filter(const LaserScan& scan, const StampedPose& odom_prev,
     return;
   }
   ++counters_.filter_updates;
-  filter_.resample();
+  const bool resample =
+      filter_.effective_sample_size() < params_.filter.resample_threshold * filter_.size() + 1e-9;
+  if (resample) filter_.resample();
   filter_.predict(action_);
   if (mode_ == Mode::kActionOnly) {
     filter_.uniform_weights();
@@ -276,7 +279,7 @@ void SlamSystem::run_filter(const LaserScan& scan, const StampedPose& odom_prev,
   }
   sensor_.prepare_scan(scan, odom_prev, odom_cur);
   if (sensor_.num_rays() > 0) {
-    filter_.weight(sensor_);
+    filter_.weight(sensor_, 1.0, !resample);
   } else {
     ++counters_.skipped_empty;
     filter_.uniform_weights();

@@ -57,6 +57,7 @@ TEST(ObstacleDistanceField, IncrementalUpdateEqualsRecompute) {
 TEST(SensorModel, WeightsEqualTheReportsBfsDefinition) {
   const OccupancyGrid g = random_grid(11, 120, 100, 0.01);
   SensorModelParams sp;
+  sp.likelihood_scale = 1.0;  // eq. 31 exactly
   MappingParams mp;
   mp.meters_per_cell = 0.05;
   SensorModel model(sp, mp);
@@ -86,6 +87,7 @@ TEST(SensorModel, WeightsEqualTheReportsBfsDefinition) {
 TEST(SensorModel, LogSpaceDoesNotUnderflow) {
   OccupancyGrid g(100, 100, 0.05, 0, 0, -100);
   SensorModelParams sp;
+  sp.likelihood_scale = 1.0;
   MappingParams mp;
   SensorModel model(sp, mp);
   model.set_map(g);

@@ -28,6 +28,12 @@ SlamParams world_params() {
   p.mapping.origin_x = -4.0;
   p.mapping.origin_y = -4.0;
   p.filter.num_particles = 300;
+  // The synthetic odometry errs far more than the simulator's (3 % scale, 0.03 rad/m): a broader
+  // proposal and the report's untempered likelihood with resampling at every update.
+  p.action.min_sigma_trans = 0.005;
+  p.action.min_sigma_rot = 0.01;
+  p.sensor.likelihood_scale = 1.0;
+  p.filter.resample_threshold = 1.0;
   return p;
 }
 

@@ -46,6 +46,7 @@ struct Options {
   std::string initial_pose_text, relocalization_file;
   bool initial_pose_from_truth = false, continue_in_slam = false, quiet = false;
   int particles_every = 0;
+  double skip_seconds = 0.0;
   std::optional<int> num_particles, hit_odds, miss_odds;
 };
 
@@ -129,7 +130,8 @@ int run_replay(const Options& o, const SlamParams& params, const std::optional<O
         if (auto m = ev->decode<mbot_lcm_msgs::pose2D_t>()) {
           if (truth.empty() || m->utime > truth.back().utime) truth.push_back(stamped(*m));
         }
-      } else if (ev->channel == channels::kLidar && first_lidar < 0) {
+      } else if (ev->channel == channels::kLidar && first_lidar < 0 &&
+                 ev->timestamp >= first_time + static_cast<int64_t>(o.skip_seconds * 1e6)) {
         if (auto m = ev->decode<mbot_lcm_msgs::lidar_t>()) first_lidar = scan_from_lcm(*m).end_time();
       }
     }
@@ -183,8 +185,10 @@ int run_replay(const Options& o, const SlamParams& params, const std::optional<O
   Stopwatch wall;
   int64_t events = 0;
   int last_percent = -1;
+  const int64_t start_at = first_time + static_cast<int64_t>(o.skip_seconds * 1e6);
   while (auto ev = reader.next()) {
     ++events;
+    if (ev->timestamp < start_at) continue;
     const std::string& ch = ev->channel;
     if (ch == channels::kLidar) {
       auto m = ev->decode<mbot_lcm_msgs::lidar_t>();
@@ -285,6 +289,17 @@ int run_replay(const Options& o, const SlamParams& params, const std::optional<O
                            {"seconds_of_log", r.converged ? (r.utime - r.started) * 1e-6 : -1.0},
                            {"utime", r.utime},
                            {"pose", {r.pose.x, r.pose.y, r.pose.theta}}};
+    // Ground truth at the moment of convergence, when the log has it.
+    if (r.converged && truth.size() > 1) {
+      for (size_t i = 1; i < truth.size(); ++i) {
+        if (truth[i].utime < r.utime) continue;
+        const Pose2D t = interpolate(truth[i - 1], truth[i], r.utime);
+        j["relocalization"]["truth"] = {t.x, t.y, t.theta};
+        j["relocalization"]["error_m"] = distance(t, r.pose);
+        j["relocalization"]["error_deg"] = std::abs(angle_diff(t.theta, r.pose.theta)) * 180.0 / M_PI;
+        break;
+      }
+    }
   }
   write_text(out / "report.json", j.dump(2) + "\n");
   if (!o.quiet) {
@@ -407,6 +422,7 @@ int main(int argc, char** argv) {
   app.add_option("--relocalization-output", o.relocalization_file, "text file for the relocalized pose");
   app.add_flag("--continue-in-slam", o.continue_in_slam, "after relocalization switch to full SLAM (default: localization)");
   app.add_option("--particles-every", o.particles_every, "replay: keep the particles every n-th update (particles.txt)");
+  app.add_option("--skip-seconds", o.skip_seconds, "replay: ignore the first S seconds of the log")->check(CLI::NonNegativeNumber);
   app.add_flag("--quiet", o.quiet, "no progress or summary output");
   try {
     app.parse(argc, argv);

@@ -53,7 +53,7 @@ struct RelationErrorReport {
 };
 /// Estimate poses are looked up at t1 and t2 (nearest sample within tolerance_s).
 RelationErrorReport relation_error(const std::vector<StampedPose>& estimate, const std::vector<Relation>& relations,
-                                   double tolerance_s = 0.001);
+                                   double tolerance_s = 1e-5);
 
 struct MapQuality {
   double precision = 0.0;  // estimated occupied cells with a true obstacle within one cell

@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   std::string log_path, estimate_path, reference_path, relations_path, map_path, truth_map_path, particles_path, out_dir;
   std::string align = "first";
   double max_gap = 0.2;
+  double relation_tolerance = 1e-5;
   app.add_option("--log", log_path, "LCM log with TRUE_POSE (reference) and MBOT_ODOMETRY (baseline)");
   app.add_option("--estimate", estimate_path, "estimated trajectory (TUM: t x y z qx qy qz qw)")->required();
   app.add_option("--reference", reference_path, "reference trajectory (TUM) instead of the log's TRUE_POSE");
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
   app.add_option("--output-dir", out_dir, "write eval.json and the pictures here");
   app.add_option("--align", align, "first: move the estimate so its first matched pose equals the reference; none")
       ->check(CLI::IsMember({"first", "none"}));
+  app.add_option("--relation-tolerance", relation_tolerance, "a relation end matches an estimate within this time (s)");
   app.add_option("--max-gap", max_gap, "largest reference gap to interpolate across (s)");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -115,7 +117,7 @@ int main(int argc, char** argv) {
       int rbad = 0;
       const auto relations = parse_relations(read_text(relations_path), &rbad);
       auto rel = [&](const std::vector<StampedPose>& traj, const char* name) {
-        const auto r = relation_error(traj, relations);
+        const auto r = relation_error(traj, relations, relation_tolerance);
         std::printf("%-10s relation error (%d of %zu relations): translation %.4f +- %.4f m, rotation %.3f +- %.3f deg\n", name,
                     r.used, relations.size(), r.translation.mean, r.translation.stddev, r.rotation.mean * kDeg,
                     r.rotation.stddev * kDeg);

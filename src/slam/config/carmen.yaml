@@ -24,3 +24,6 @@ slam:
   sensor:
     sigma_hit: 0.1
     ray_stride: 2
+    likelihood_scale: 1.0
+  filter:
+    resample_threshold: 1.0

@@ -1,0 +1,1 @@
+botlab_add_test(logtools_test SOURCES logtools_test.cpp DEPS botlab_logtools LABEL unit)

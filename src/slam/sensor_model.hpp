@@ -48,6 +48,8 @@ class SensorModel {
   double ray_log_likelihood(int32_t squared_cells) const;
   const ObstacleDistanceField& field() const { return field_; }
   const SensorModelParams& params() const { return params_; }
+  /// Changes the factor on the log-likelihood (full SLAM tempers it, localization does not).
+  void set_likelihood_scale(double scale) { params_.likelihood_scale = scale; }
 
  private:
   template <class Lut>

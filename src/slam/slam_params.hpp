@@ -63,7 +63,8 @@ struct SensorModelParams {
   int search_range = 10;      // cells; nearest obstacle searched within this radius
   double far_distance = 0.3;  // m, the distance used when nothing lies within search_range
   int ray_stride = 1;         // use every n-th ray
-  double likelihood_scale = 0.01;  // multiplies the log-likelihood (1 = eq. 31 exactly; tuned on drive_maze)
+  double likelihood_scale = 0.01;  // multiplies the log-likelihood while mapping (1 = eq. 31 exactly; tuned on drive_maze)
+  double localization_likelihood_scale = 1.0;  // the same on a given, fixed map (localization-only)
 
   template <class V>
   void visit(V& v) {
@@ -72,7 +73,8 @@ struct SensorModelParams {
     v("search_range", search_range, "radius of the nearest-obstacle search (cells)");
     v("far_distance", far_distance, "distance assumed when no obstacle is within search_range (m)");
     v("ray_stride", ray_stride, "use every n-th ray of a scan");
-    v("likelihood_scale", likelihood_scale, "factor on each scan's log-likelihood (tempering)");
+    v("likelihood_scale", likelihood_scale, "factor on each scan's log-likelihood while the map is built (tempering)");
+    v("localization_likelihood_scale", localization_likelihood_scale, "the same factor on a fixed map (localization-only)");
   }
 };
 
@@ -109,6 +111,7 @@ struct RelocalizationParams {
   double jitter_xy = 0.02;    // m, roughening noise after each resampling
   double jitter_theta = 0.02;  // rad
   int min_updates = 5;        // do not declare convergence before this many scans
+  double likelihood_scale = 0.01;  // tempering of the sensor model while global
 
   template <class V>
   void visit(V& v) {
@@ -119,6 +122,7 @@ struct RelocalizationParams {
     v("jitter_xy", jitter_xy, "position roughening per update (m)");
     v("jitter_theta", jitter_theta, "heading roughening per update (rad)");
     v("min_updates", min_updates, "least number of scans before convergence is declared");
+    v("likelihood_scale", likelihood_scale, "factor on the log-likelihood while relocalizing");
   }
 };
 

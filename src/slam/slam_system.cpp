@@ -64,7 +64,7 @@ void validate(const SlamParams& p) {
   if (s.search_range < 0 || s.search_range > 255) fail("sensor.search_range must be in 0..255");
   if (s.ray_stride < 1) fail("sensor.ray_stride must be >= 1");
   if (s.occupied_threshold < -128 || s.occupied_threshold > 127) fail("sensor.occupied_threshold must be in -128..127");
-  if (!(s.likelihood_scale > 0.0) || !(s.far_distance >= 0.0)) fail("sensor.likelihood_scale must be > 0, far_distance >= 0");
+  if (!(s.likelihood_scale > 0.0) || !(s.localization_likelihood_scale > 0.0) || !(s.far_distance >= 0.0)) fail("sensor.likelihood_scale must be > 0, far_distance >= 0");
   const auto& f = p.filter;
   if (f.num_particles < 1 || f.num_particles > 1000000) fail("filter.num_particles must be in 1..1000000");
   if (!(f.reinvigorate_fraction >= 0.0 && f.reinvigorate_fraction <= 1.0)) fail("filter.reinvigorate_fraction must be in 0..1");
@@ -72,6 +72,7 @@ void validate(const SlamParams& p) {
   if (!(f.resample_threshold >= 0.0 && f.resample_threshold <= 1.0)) fail("filter.resample_threshold must be in 0..1");
   const auto& r = p.relocalization;
   if (r.num_particles < 1 || r.num_particles > 1000000) fail("relocalization.num_particles must be in 1..1000000");
+  if (!(r.likelihood_scale > 0.0)) fail("relocalization.likelihood_scale must be > 0");
   if (!(r.sigma_scale >= 1.0) || !(r.converged_spread > 0.0) || !(r.converged_heading_spread > 0.0))
     fail("relocalization: sigma_scale >= 1 and positive convergence bounds");
   if (!(p.max_odometry_gap > 0.0)) fail("max_odometry_gap must be > 0");
@@ -140,10 +141,13 @@ bool SlamSystem::ready(const LaserScan& scan) const {
 }
 
 void SlamSystem::start_filter(const Pose2D& pose) {
+  sensor_.set_likelihood_scale(mode_ == Mode::kLocalizationOnly ? params_.sensor.localization_likelihood_scale
+                                                                 : params_.sensor.likelihood_scale);
   if (reloc_requested_ && map_fixed_) {
     reloc_requested_ = false;
     if (filter_.initialize_uniform(map_, params_.relocalization.num_particles)) {
       relocalizing_ = true;
+      sensor_.set_likelihood_scale(params_.relocalization.likelihood_scale);
       reloc_ = RelocalizationResult{};
       return;
     }
@@ -258,6 +262,8 @@ void SlamSystem::run_filter(const LaserScan& scan, const StampedPose& odom_prev,
       reloc_.pose = pose_.pose;
       relocalizing_ = false;
       filter_.resample(params_.filter.num_particles);
+      sensor_.set_likelihood_scale(mode_ == Mode::kLocalizationOnly ? params_.sensor.localization_likelihood_scale
+                                                                     : params_.sensor.likelihood_scale);
     }
     return;
   }

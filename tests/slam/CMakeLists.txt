@@ -8,3 +8,6 @@ botlab_add_test(slam_test
           slam_system_test.cpp
   DEPS slam_test_support
   LABEL unit)
+
+botlab_add_test(slam_logs_test SOURCES slam_logs_test.cpp DEPS nlohmann_json::nlohmann_json LABEL integration TIMEOUT 600)
+add_dependencies(slam_logs_test mbot_slam slam_eval carmen2lcm)

@@ -1,0 +1,121 @@
+// The "Done when" figures on the simulator's shipped logs and on the real CARMEN data,
+// measured end to end through mbot_slam --replay and slam_eval. Integration label.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "run_helpers.hpp"
+
+namespace botlab::slam::testing {
+namespace {
+
+const std::string kLogs = kRepo + "/logs/";
+
+nlohmann::json replay_and_eval(const std::string& name, const std::string& log, const std::string& slam_args,
+                               const std::string& eval_args = "--align none") {
+  const std::string out = temp_dir(name);
+  const RunResult r = run(kBin + "/mbot_slam --replay " + log + " --output-dir " + out + " --quiet " + slam_args);
+  EXPECT_EQ(r.status, 0) << r.output;
+  const RunResult e = run(kBin + "/slam_eval --estimate " + out + "/trajectory.tum --output-dir " + out + " " + eval_args);
+  EXPECT_EQ(e.status, 0) << e.output;
+  std::cout << name << ":\n" << e.output;
+  nlohmann::json j = read_json(out + "/eval.json");
+  j["report"] = read_json(out + "/report.json");
+  j["dir"] = out;
+  return j;
+}
+
+TEST(DriveMaze, MappingOnlyWithTruePoses) {
+  const auto j = replay_and_eval("mapping", kLogs + "drive_maze.lcm", "--mapping-only --pose-channel TRUE_POSE",
+                                 "--map " + temp_dir("mapping") + "/map.map --truth-map " + kLogs + "drive_maze.map");
+  EXPECT_GE(j["map_quality"]["precision"].get<double>(), 0.9);
+  EXPECT_GE(j["map_quality"]["recall"].get<double>(), 0.9);
+  EXPECT_TRUE(std::filesystem::exists(j["dir"].get<std::string>() + "/map.png"));
+  EXPECT_TRUE(std::filesystem::exists(j["dir"].get<std::string>() + "/fig4_map.png"));
+}
+
+TEST(DriveMaze, LocalizationOnlyOnTheTrueMap) {
+  const auto j = replay_and_eval("localization", kLogs + "drive_maze.lcm",
+                                 "--localization-only --map " + kLogs + "drive_maze.map --initial-pose-from-truth",
+                                 "--align none --log " + kLogs + "drive_maze.lcm");
+  EXPECT_LE(j["pose_error"]["translation_m"]["rms"].get<double>(), 0.02);
+  EXPECT_LE(j["pose_error"]["rotation_deg"]["rms"].get<double>(), 1.0);
+  EXPECT_GT(j["pose_error"]["translation_m"]["count"].get<int>(), 200);
+}
+
+TEST(DriveMaze, FullSlam500Particles) {
+  const auto j = replay_and_eval("full", kLogs + "drive_maze.lcm", "--num-particles 500 --initial-pose-from-truth --particles-every 20",
+                                 "--align none --log " + kLogs + "drive_maze.lcm --map " + temp_dir("full") +
+                                     "/map.map --particles " + temp_dir("full") + "/particles.txt");
+  EXPECT_LE(j["pose_error"]["translation_m"]["rms"].get<double>(), 0.03);
+  EXPECT_LE(j["pose_error"]["rotation_deg"]["rms"].get<double>(), 1.5);
+  for (const char* png : {"fig4_map.png", "fig5_particles.png", "fig6_estimate_vs_truth.png", "error_translation.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(j["dir"].get<std::string>() + "/" + png)) << png;
+  }
+}
+
+TEST(DriveMaze, FullSlam500ParticlesFullRays) {
+  const auto j = replay_and_eval("full_rays", kLogs + "drive_maze_full_rays.lcm",
+                                 "--num-particles 500 --initial-pose-from-truth --config " + kRepo + "/src/slam/config/full_rays.yaml",
+                                 "--align none --log " + kLogs + "drive_maze_full_rays.lcm");
+  EXPECT_LE(j["pose_error"]["translation_m"]["rms"].get<double>(), 0.03);
+  EXPECT_LE(j["pose_error"]["rotation_deg"]["rms"].get<double>(), 1.5);
+}
+
+TEST(DriveMaze, RelocalizationFrom20SeededStarts) {
+  int good = 0;
+  for (int k = 1; k <= 20; ++k) {
+    const double skip = static_cast<int>(k * 73 % 300) / 10.0;  // start at different places of the circuit
+    const std::string out = temp_dir("reloc" + std::to_string(k));
+    const RunResult r = run(kBin + "/mbot_slam --replay " + kLogs + "drive_maze.lcm --localization-only --map " + kLogs +
+                            "drive_maze.map --random-initial-pos --quiet --output-dir " + out + " --skip-seconds " +
+                            std::to_string(skip) + " --filter.seed " + std::to_string(k));
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto rel = read_json(out + "/report.json")["relocalization"];
+    const bool ok = rel["converged"].get<bool>() && rel["error_m"].get<double>() <= 0.05 &&
+                    rel["error_deg"].get<double>() <= 3.0 && rel["seconds_of_log"].get<double>() <= 10.0;
+    std::cout << "seed " << k << " skip " << skip << " s: " << rel.dump() << "\n";
+    good += ok;
+    std::filesystem::remove_all(out);
+  }
+  std::cout << "relocalization: " << good << "/20 within 5 cm, 3 deg, 10 s of log\n";
+  EXPECT_GE(good, 18);
+}
+
+TEST(Replay, IsDeterministic) {
+  const std::string a = temp_dir("det_a"), b = temp_dir("det_b");
+  for (const auto& out : {a, b}) {
+    ASSERT_EQ(run(kBin + "/mbot_slam --replay " + kLogs + "drive_maze_full_rays.lcm --quiet --num-particles 300 --output-dir " + out).status, 0);
+  }
+  EXPECT_EQ(read_file(a + "/trajectory.tum"), read_file(b + "/trajectory.tum"));
+  EXPECT_EQ(read_file(a + "/map.map"), read_file(b + "/map.map"));
+  EXPECT_FALSE(read_file(a + "/trajectory.tum").empty());
+  const auto rep = read_json(a + "/report.json");
+  EXPECT_GT(rep["updates"].get<int>(), 100);
+  EXPECT_GT(rep["speed_vs_real_time"].get<double>(), 0.0);
+}
+
+TEST(RealData, IntelFullSlamRelationError) {
+  const std::string lcm = temp_dir("intel.lcm");
+  const std::string d = kShared + "/data/carmen/";
+  ASSERT_EQ(run(kBin + "/carmen2lcm " + d + "intel_gfs_rawodom_910.json " + lcm + " --truth " + d + "intel_corrected_log_910.json").status, 0);
+  const auto j = replay_and_eval("intel", lcm, "--num-particles 500 --config " + kRepo + "/src/slam/config/carmen.yaml",
+                                 "--log " + lcm + " --relations " + d + "intel.relations --map " + temp_dir("intel") + "/map.map");
+  EXPECT_EQ(j["relation_error"]["used"].get<int>(), 90);
+  // GMapping scores 0.036 m, raw odometry 3.31 m on these 90 relations.
+  EXPECT_LT(j["relation_error"]["translation_m"]["mean"].get<double>(), 0.08);
+  EXPECT_GT(j["odometry_relation_error"]["translation_m"]["mean"].get<double>(), 1.0);
+}
+
+TEST(RealData, MitCsailFullSlam) {
+  const std::string lcm = temp_dir("csail.lcm");
+  const std::string d = kShared + "/data/carmen/";
+  ASSERT_EQ(run(kBin + "/carmen2lcm " + d + "mit-csail.clf " + lcm + " --truth " + d + "csail.corrected.log").status, 0);
+  const auto j = replay_and_eval("csail", lcm, "--num-particles 500 --config " + kRepo + "/src/slam/config/carmen_csail.yaml",
+                                 "--log " + lcm + " --map " + temp_dir("csail") + "/map.map");
+  EXPECT_LT(j["pose_error"]["translation_m"]["rms"].get<double>(), 1.5);
+  EXPECT_LT(j["pose_error"]["translation_m"]["rms"].get<double>(), j["odometry_pose_error"]["translation_m"]["rms"].get<double>() / 5);
+}
+
+}  // namespace
+}  // namespace botlab::slam::testing

@@ -1,0 +1,109 @@
+// SLAM benchmarks: one particle-filter update (resample, action model, sensor model over every
+// ray of a full scan, estimate) for 100 ... 10000 particles, as time per update, updates per
+// second and nanoseconds per particle-ray (the report's Table V: 7, 6, 3 Hz for 100, 500, 1000
+// particles on a Raspberry Pi); the distance-field update after mapping a scan; and a full SLAM
+// replay of logs/drive_maze.lcm as a multiple of real time.
+#include <benchmark/benchmark.h>
+#include <mbot_lcm_msgs/lidar_t.hpp>
+#include <mbot_lcm_msgs/pose2D_t.hpp>
+
+#include <filesystem>
+
+#include "common/channels.hpp"
+#include "common/conversions.hpp"
+#include "common/lcm_log.hpp"
+#include "common/time.hpp"
+#include "slam/slam_system.hpp"
+#include "synthetic_world.hpp"
+
+namespace botlab::slam {
+namespace {
+
+struct Fixture {
+  OccupancyGrid world = testing::make_world(0.025);
+  LaserScan scan;
+  SlamParams params;
+  Fixture() {
+    testing::SyntheticOptions o;
+    o.duration = 3.0;
+    o.rays = 1143;  // a full RPLidar revolution at 8000 samples/s and 7 Hz
+    scan = testing::make_log(world, o).scans.back();
+    params.mapping.width_m = params.mapping.height_m = 8.0;
+    params.mapping.origin_x = params.mapping.origin_y = -4.0;
+  }
+};
+
+void BM_ParticleFilterUpdate(benchmark::State& state) {
+  static Fixture fx;
+  const int n = static_cast<int>(state.range(0));
+  ParticleFilterParams fp;
+  fp.resample_threshold = 1.0;  // resample at every update, as the report does
+  ParticleFilter filter(fp);
+  SensorModel sensor(fx.params.sensor, fx.params.mapping);
+  sensor.set_map(fx.world);
+  ActionModel action(fx.params.action);
+  action.update_odometry({0, 0, 0});
+  action.update_odometry({0.05, 0.0, 0.02});
+  filter.initialize_at({-1.5, -1.0, 0.0}, n);
+  sensor.prepare_scan(fx.scan, {fx.scan.start_time(), {}}, {fx.scan.end_time(), {0.05, 0, 0.02}});
+  for (auto _ : state) {
+    filter.resample();
+    filter.predict(action);
+    filter.weight(sensor);
+    benchmark::DoNotOptimize(filter.estimate());
+  }
+  const double rays = sensor.num_rays();
+  state.counters["rays"] = rays;
+  state.counters["updates_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  // Seconds per (particle x ray), shown by the benchmark library as ns when printed with kInvert.
+  state.counters["s_per_particle_ray"] = benchmark::Counter(static_cast<double>(state.iterations()) * n * rays,
+                                                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ParticleFilterUpdate)->Arg(100)->Arg(500)->Arg(1000)->Arg(5000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void BM_MapUpdateWithDistanceField(benchmark::State& state) {
+  static Fixture fx;
+  SlamParams p;  // the MBot default grid: 20 m x 20 m at 0.025 m
+  Mapper mapper(p.mapping);
+  SensorModel sensor(p.sensor, p.mapping);
+  OccupancyGrid grid = Mapper::make_grid(p.mapping);
+  sensor.set_map(grid);
+  const StampedPose a{fx.scan.start_time(), {-1.5, -1.0, 0}}, b{fx.scan.end_time(), {-1.45, -1.0, 0}};
+  for (auto _ : state) {
+    mapper.update(grid, fx.scan, a, b);
+    sensor.update_map(grid, mapper.changed());
+  }
+}
+BENCHMARK(BM_MapUpdateWithDistanceField)->Unit(benchmark::kMillisecond);
+
+void BM_ReplayDriveMaze(benchmark::State& state) {
+  const std::string path = std::string(BOTLAB_REPO_DIR) + "/logs/drive_maze.lcm";
+  if (!std::filesystem::exists(path)) {
+    state.SkipWithError("logs/drive_maze.lcm missing");
+    return;
+  }
+  const auto events = read_log(path);
+  const double log_seconds = (events.back().timestamp - events.front().timestamp) * 1e-6;
+  SlamParams p;
+  p.filter.num_particles = static_cast<int>(state.range(0));
+  double wall = 0.0;
+  for (auto _ : state) {
+    Stopwatch watch;
+    SlamSystem slam(p, Mode::kFullSlam);
+    for (const auto& ev : events) {
+      if (ev.channel == channels::kOdometry) {
+        if (auto m = ev.decode<mbot_lcm_msgs::pose2D_t>()) slam.add_odometry(stamped(*m));
+      } else if (ev.channel == channels::kLidar) {
+        if (auto m = ev.decode<mbot_lcm_msgs::lidar_t>()) slam.process_scan(scan_from_lcm(*m));
+      }
+    }
+    benchmark::DoNotOptimize(slam.pose());
+    wall += watch.elapsed_seconds();
+  }
+  state.counters["x_real_time"] = log_seconds * static_cast<double>(state.iterations()) / wall;
+}
+BENCHMARK(BM_ReplayDriveMaze)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+}  // namespace botlab::slam
+BENCHMARK_MAIN();

@@ -79,3 +79,58 @@ motion:
     align_final_heading: true
   command_rate_hz: 25
   slam_pose_timeout_s: 0.5
+
+# SLAM (src/slam/slam_params.hpp): mbot_slam. Mapping (report Alg. 1), action model (eqs. 21-29, Table I),
+# sensor model (eqs. 30-31), particle filter (Alg. 2), relocalization. CARMEN and full-rays settings:
+# src/slam/config/*.yaml.
+slam:
+  mapping:
+    width_m: 2e+01
+    height_m: 2e+01
+    meters_per_cell: 0.025
+    origin_x: -1e+01
+    origin_y: -1e+01
+    hit_odds: 3
+    miss_odds: 2
+    max_laser_distance: 12
+    min_laser_distance: 0.1
+    clear_beyond_max: true
+  action:
+    k1: 0.02
+    k2: 0.005
+    min_dist: 0.01
+    min_theta: 0.01
+    min_sigma_trans: 0.002
+    min_sigma_rot: 0.005
+    sigma_xy: 0
+  sensor:
+    sigma_hit: 0.05
+    occupied_threshold: 20
+    search_range: 10
+    far_distance: 0.3
+    ray_stride: 1
+    likelihood_scale: 0.01
+    localization_likelihood_scale: 1
+  filter:
+    num_particles: 1000
+    seed: 1
+    quality_threshold: 0.15
+    quality_hit_distance: 0.1
+    reinvigorate_fraction: 0.1
+    reinvigorate_in_slam: false
+    estimate_radius: 0.3
+    resample_threshold: 0.5
+  relocalization:
+    num_particles: 10000
+    converged_spread: 0.05
+    converged_heading_spread: 0.05
+    sigma_scale: 4
+    jitter_xy: 0.02
+    jitter_theta: 0.02
+    min_updates: 5
+    likelihood_scale: 0.01
+  lidar_offset_x: 0
+  lidar_offset_y: 0
+  lidar_offset_yaw: 0
+  map_publish_period: 1
+  max_odometry_gap: 1

@@ -13,3 +13,5 @@ botlab_add_test(slam_logs_test SOURCES slam_logs_test.cpp DEPS nlohmann_json::nl
 add_dependencies(slam_logs_test mbot_slam slam_eval carmen2lcm)
 
 botlab_add_benchmark(slam_bench SOURCES slam_bench.cpp DEPS slam_test_support)
+botlab_add_test(slam_process_test SOURCES slam_process_test.cpp DEPS slam_test_support nlohmann_json::nlohmann_json LABEL integration TIMEOUT 300)
+add_dependencies(slam_process_test mbot_slam)

@@ -322,8 +322,11 @@ int run_live(const Options& o, const SlamParams& params, std::optional<Occupancy
   const auto map_period = static_cast<int64_t>(params.map_publish_period * 1e6);
   bool recorded = false;
   runner.on_update = [&](const SlamSystem& s) {
-    bus.publish(channels::kSlamPose, to_lcm(s.pose().pose, s.pose().utime));
-    if (s.mode() != Mode::kMappingOnly) bus.publish(channels::kSlamParticles, particles_message(s));
+    // Mapping-only takes its poses from SLAM_POSE: publishing them again would feed them back.
+    if (s.mode() != Mode::kMappingOnly) {
+      bus.publish(channels::kSlamPose, to_lcm(s.pose().pose, s.pose().utime));
+      bus.publish(channels::kSlamParticles, particles_message(s));
+    }
     if (!recorded && s.relocalization().converged) {
       recorded = true;
       write_relocalization(o.relocalization_file.empty() ? "relocalized_pose.txt" : o.relocalization_file, s.relocalization());

@@ -55,7 +55,6 @@ struct SlamCounters {
   int64_t skipped_no_pose = 0;  // no odometry / external pose near the scan's time
   int64_t skipped_out_of_order = 0;  // scan time not after the previous scan
   int64_t skipped_empty = 0;    // malformed scans (array sizes) or no usable ray
-  int64_t bad_ray_times = 0;    // scans whose per-ray times were unusable (no motion correction)
   int64_t odometry_rejected = 0;  // out-of-order, duplicate or non-finite odometry
   int64_t poses_rejected = 0;
   int64_t reinvigorations = 0;

@@ -273,7 +273,7 @@ int run_replay(const Options& o, const SlamParams& params, const std::optional<O
   dropped["scans_without_pose"] = c.skipped_no_pose;
   dropped["scans_out_of_order"] = c.skipped_out_of_order;
   dropped["scans_empty_or_malformed"] = c.skipped_empty;
-  dropped["scans_with_bad_ray_times"] = c.bad_ray_times;
+  dropped["scans_with_bad_ray_times"] = runner.bad_ray_times();
   dropped["odometry_rejected"] = c.odometry_rejected;
   dropped["poses_rejected"] = c.poses_rejected;
   dropped["invalid_rays"] = c.invalid_rays;

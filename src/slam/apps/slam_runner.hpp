@@ -43,7 +43,9 @@ class SlamRunner {
   const std::vector<double>& update_seconds() const { return update_seconds_; }
   const std::vector<ParticleSnapshot>& snapshots() const { return snapshots_; }
   int snapshot_every = 0;  // keep the particles every n-th update (0 = never)
-  int64_t scans_forced = 0;   // processed before their odometry arrived (queue full or flush)
+  int64_t scans_forced = 0;  // processed before their odometry arrived (queue full or flush)
+  /// Scans whose per-ray times were unusable (no motion correction for them).
+  int64_t bad_ray_times() const { return bad_times_; }
 
  private:
   void drain(size_t keep);

@@ -132,3 +132,49 @@ TEST(MovingScan, EachRayUsesThePoseAtItsTime) {
 
 }  // namespace
 }  // namespace botlab::slam
+
+#include <mbot_lcm_msgs/lidar_t.hpp>
+
+#include "slam/slam_system.hpp"
+
+namespace botlab::slam {
+namespace {
+
+TEST(ScanFromLcm, BadArraysAndRayTimes) {
+  mbot_lcm_msgs::lidar_t m;
+  m.utime = 5'000'000;
+  m.num_ranges = 3;
+  m.ranges = {1, 2, 3};
+  m.thetas = {0, 1, 2};
+  m.times = {4'900'000, 4'950'000, 5'000'000};
+  m.intensities = {0, 0, 0};
+  int64_t bad = 0;
+  EXPECT_EQ(scan_from_lcm(m, &bad).times.size(), 3u);
+  EXPECT_EQ(bad, 0);
+  m.times = {4'900'000, 4'800'000, 5'000'000};  // not ascending
+  EXPECT_TRUE(scan_from_lcm(m, &bad).times.empty());
+  m.times = {0, 1, 2};  // nowhere near utime
+  EXPECT_TRUE(scan_from_lcm(m, &bad).times.empty());
+  EXPECT_EQ(bad, 2);
+  m.thetas = {0, 1};  // disagrees with num_ranges
+  EXPECT_TRUE(scan_from_lcm(m, &bad).ranges.empty());
+}
+
+TEST(PoseBuffer, InterpolatesAndRefusesDisorder) {
+  PoseBuffer buf;
+  EXPECT_TRUE(buf.add({1000, {0, 0, 3.0}}));
+  EXPECT_TRUE(buf.add({2000, {1, 0, -3.0}}));
+  EXPECT_FALSE(buf.add({2000, {5, 5, 0}}));
+  EXPECT_FALSE(buf.add({1500, {5, 5, 0}}));
+  EXPECT_FALSE(buf.add({3000, {NAN, 0, 0}}));
+  EXPECT_FALSE(buf.at(1500, 100));  // samples 1000 µs apart: a gap for max_gap 100
+  const auto p = buf.at(1500, 1000);
+  ASSERT_TRUE(p);
+  EXPECT_NEAR(p->x, 0.5, 1e-12);
+  EXPECT_NEAR(std::abs(p->theta), M_PI, 1e-9);  // across the wrap, not through 0
+  EXPECT_FALSE(buf.at(5000, 100));
+  EXPECT_TRUE(buf.at(2050, 100));
+}
+
+}  // namespace
+}  // namespace botlab::slam

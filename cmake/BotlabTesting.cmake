@@ -15,6 +15,7 @@ function(botlab_add_test name)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/support/
   target_compile_definitions(${name} PRIVATE
     BOTLAB_REPO_DIR="${PROJECT_SOURCE_DIR}"
     BOTLAB_SHARED_DIR="${BOTLAB_SHARED_DIR}"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates every simulated log in this directory from its fixed seeds (sim/scenarios.cpp):
-# <name>.lcm plus its ground-truth <name>.map and <name>.png. Same build, same bytes.
+# <name>.log plus its ground-truth <name>.map and <name>.png. Same build, same bytes.
 # Usage: logs/regenerate.sh [--build-dir DIR] [scenario ...]
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "firmware/host/serial_port.hpp"
+
 namespace botlab::sim {
 
 class PtyError : public std::runtime_error {
@@ -23,7 +25,7 @@ class PseudoTerminal {
   PseudoTerminal(const PseudoTerminal&) = delete;
   PseudoTerminal& operator=(const PseudoTerminal&) = delete;
 
-  const std::string& slave_path() const { return slave_path_; }
+  const std::string& slave_path() const { return pty_.slave_path(); }
   /// Reads what the host wrote, up to n bytes; 0 when nothing is waiting.
   std::size_t read_some(uint8_t* out, std::size_t n);
   /// Writes to the host; bytes the host does not take (its buffer is full) are dropped and
@@ -32,9 +34,8 @@ class PseudoTerminal {
   uint64_t bytes_dropped() const { return dropped_; }
 
  private:
-  int master_ = -1;
-  int slave_keepalive_ = -1;  // keeps the line up while the host closes and reopens it
-  std::string slave_path_, link_path_;
+  firmware::PseudoTerminal pty_;  // holds the slave open so the host can close and reopen it
+  std::string link_path_;
   uint64_t dropped_ = 0;
 };
 

@@ -1,5 +1,5 @@
 // make_logs: regenerates the recorded logs from their fixed seeds (sim/scenarios.hpp):
-// <out>/<name>.lcm plus the ground truth <out>/<name>.map and .png, and prints per channel the
+// <out>/<name>.log plus the ground truth <out>/<name>.map and .png, and prints per channel the
 // message count and rate.
 #include <filesystem>
 #include <spdlog/spdlog.h>
@@ -25,8 +25,8 @@ int main(int argc, char** argv) {
       const sim::Scenario s = sim::make_scenario(name, shared_dir);
       Stopwatch sw;
       const std::string stem = out_dir + "/" + name;
-      const sim::OfflineResult r = sim::write_scenario_log(s, stem + ".lcm", stem);
-      const double size_mb = static_cast<double>(std::filesystem::file_size(stem + ".lcm")) / 1e6;
+      const sim::OfflineResult r = sim::write_scenario_log(s, stem + ".log", stem);
+      const double size_mb = static_cast<double>(std::filesystem::file_size(stem + ".log")) / 1e6;
       spdlog::info("{}: {:.1f} s simulated in {:.1f} s, {:.2f} MB, path done: {}{}, collisions: {}", name,
                    r.sim_seconds, sw.elapsed_seconds(), size_mb, r.path_done,
                    r.path_done ? fmt::format(" at {:.1f} s", r.path_done_at_s) : "", r.collisions);

@@ -15,7 +15,7 @@
 #include "common/lcm_bus.hpp"
 #include "common/time.hpp"
 #include "motion/paths.hpp"
-#include "process_helpers.hpp"
+#include "support/process_helpers.hpp"
 
 using namespace botlab;
 using botlab::testing::ChildProcess;

@@ -53,9 +53,9 @@ TEST(Offline, SameSeedSameMessagesOtherSeedOtherMessages) {
 
 TEST(Offline, CommittedLogsRegenerateIdentically) {
   for (const std::string& name : scenario_names()) {
-    const std::string committed = std::string(BOTLAB_REPO_DIR) + "/logs/" + name + ".lcm";
+    const std::string committed = std::string(BOTLAB_REPO_DIR) + "/logs/" + name + ".log";
     ASSERT_TRUE(std::filesystem::exists(committed)) << committed;
-    const std::string fresh = temp_path(name + ".lcm");
+    const std::string fresh = temp_path(name + ".log");
     write_scenario_log(make_scenario(name, BOTLAB_SHARED_DIR), fresh);
     bool truncated = true;
     const auto want = read_log(committed, &truncated);
@@ -76,7 +76,7 @@ TEST(Offline, CommittedLogsRegenerateIdentically) {
 
 TEST(Offline, LogChannelsAndRates) {
   for (const std::string& name : scenario_names()) {
-    const auto events = read_log(std::string(BOTLAB_REPO_DIR) + "/logs/" + name + ".lcm");
+    const auto events = read_log(std::string(BOTLAB_REPO_DIR) + "/logs/" + name + ".log");
     ASSERT_FALSE(events.empty());
     const double seconds = static_cast<double>(events.back().timestamp - events.front().timestamp) * 1e-6;
     std::map<std::string, int64_t> count;
@@ -128,7 +128,7 @@ TEST(Offline, DriveSquareFourLoopsFigures2And3) {
 }
 
 TEST(Offline, TruncatedLogIsReportedNotFatal) {
-  const std::string committed = std::string(BOTLAB_REPO_DIR) + "/logs/drive_square.lcm";
+  const std::string committed = std::string(BOTLAB_REPO_DIR) + "/logs/drive_square.log";
   const std::string cut = temp_path("cut.lcm");
   {
     // Drop the last 7 bytes: the log now ends in the middle of its last event.

@@ -18,7 +18,7 @@
 #include "firmware/protocol/frame.hpp"
 #include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/topics.hpp"
-#include "process_helpers.hpp"
+#include "support/process_helpers.hpp"
 
 using namespace botlab;
 using botlab::testing::ChildProcess;

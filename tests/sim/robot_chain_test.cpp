@@ -13,7 +13,7 @@
 
 #include "common/channels.hpp"
 #include "common/lcm_bus.hpp"
-#include "process_helpers.hpp"
+#include "support/process_helpers.hpp"
 
 using namespace botlab;
 using botlab::testing::ChildProcess;

@@ -8,7 +8,7 @@
 
 #include "common/lcm_log.hpp"
 #include "common/map_file.hpp"
-#include "process_helpers.hpp"
+#include "support/process_helpers.hpp"
 
 using botlab::testing::ChildProcess;
 

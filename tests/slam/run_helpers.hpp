@@ -15,6 +15,8 @@
 #include <thread>
 #include <vector>
 
+#include "support/process_helpers.hpp"
+
 namespace botlab::slam::testing {
 
 inline const std::string kBin = BOTLAB_BIN_DIR;
@@ -55,52 +57,8 @@ inline std::string temp_dir(const std::string& name) {
   return "/tmp/botlab_slam_test_" + std::to_string(getpid()) + "_" + name;
 }
 
-class Child {
- public:
-  explicit Child(const std::vector<std::string>& argv) {
-    pid_ = fork();
-    if (pid_ == 0) {
-      std::vector<char*> args;
-      for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
-      if (std::freopen("/dev/null", "w", stdout) == nullptr) _exit(126);
-      execv(args[0], args.data());
-      _exit(127);
-    }
-  }
-  ~Child() { stop(); }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-  int stop() {
-    if (pid_ <= 0) return status_;
-    kill(pid_, SIGTERM);
-    int st = 0;
-    for (int i = 0; i < 500; ++i) {
-      if (waitpid(pid_, &st, WNOHANG) == pid_) {
-        pid_ = -1;
-        status_ = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-        return status_;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    kill(pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
-    pid_ = -1;
-    return -1;
-  }
-
- private:
-  pid_t pid_ = -1;
-  int status_ = -1;
-};
-
-inline bool wait_for(const std::function<bool()>& condition, double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (condition()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return condition();
-}
+// Child processes and condition polling are shared by every area's integration tests.
+using Child = botlab::testing::ChildProcess;
+using botlab::testing::wait_for;
 
 }  // namespace botlab::slam::testing

@@ -2,7 +2,7 @@
 // ray of a full scan, estimate) for 100 ... 10000 particles, as time per update, updates per
 // second and nanoseconds per particle-ray (the report's Table V: 7, 6, 3 Hz for 100, 500, 1000
 // particles on a Raspberry Pi); the distance-field update after mapping a scan; and a full SLAM
-// replay of logs/drive_maze.lcm as a multiple of real time.
+// replay of logs/drive_maze.log as a multiple of real time.
 #include <benchmark/benchmark.h>
 #include <mbot_lcm_msgs/lidar_t.hpp>
 #include <mbot_lcm_msgs/pose2D_t.hpp>
@@ -77,9 +77,9 @@ void BM_MapUpdateWithDistanceField(benchmark::State& state) {
 BENCHMARK(BM_MapUpdateWithDistanceField)->Unit(benchmark::kMillisecond);
 
 void BM_ReplayDriveMaze(benchmark::State& state) {
-  const std::string path = std::string(BOTLAB_REPO_DIR) + "/logs/drive_maze.lcm";
+  const std::string path = std::string(BOTLAB_REPO_DIR) + "/logs/drive_maze.log";
   if (!std::filesystem::exists(path)) {
-    state.SkipWithError("logs/drive_maze.lcm missing");
+    state.SkipWithError("logs/drive_maze.log missing");
     return;
   }
   const auto events = read_log(path);

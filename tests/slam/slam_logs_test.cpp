@@ -26,7 +26,7 @@ nlohmann::json replay_and_eval(const std::string& name, const std::string& log, 
 }
 
 TEST(DriveMaze, MappingOnlyWithTruePoses) {
-  const auto j = replay_and_eval("mapping", kLogs + "drive_maze.lcm", "--mapping-only --pose-channel TRUE_POSE",
+  const auto j = replay_and_eval("mapping", kLogs + "drive_maze.log", "--mapping-only --pose-channel TRUE_POSE",
                                  "--map " + temp_dir("mapping") + "/map.map --truth-map " + kLogs + "drive_maze.map");
   EXPECT_GE(j["map_quality"]["precision"].get<double>(), 0.9);
   EXPECT_GE(j["map_quality"]["recall"].get<double>(), 0.9);
@@ -35,17 +35,17 @@ TEST(DriveMaze, MappingOnlyWithTruePoses) {
 }
 
 TEST(DriveMaze, LocalizationOnlyOnTheTrueMap) {
-  const auto j = replay_and_eval("localization", kLogs + "drive_maze.lcm",
+  const auto j = replay_and_eval("localization", kLogs + "drive_maze.log",
                                  "--localization-only --map " + kLogs + "drive_maze.map --initial-pose-from-truth",
-                                 "--align none --log " + kLogs + "drive_maze.lcm");
+                                 "--align none --log " + kLogs + "drive_maze.log");
   EXPECT_LE(j["pose_error"]["translation_m"]["rms"].get<double>(), 0.02);
   EXPECT_LE(j["pose_error"]["rotation_deg"]["rms"].get<double>(), 1.0);
   EXPECT_GT(j["pose_error"]["translation_m"]["count"].get<int>(), 200);
 }
 
 TEST(DriveMaze, FullSlam500Particles) {
-  const auto j = replay_and_eval("full", kLogs + "drive_maze.lcm", "--num-particles 500 --initial-pose-from-truth --particles-every 20",
-                                 "--align none --log " + kLogs + "drive_maze.lcm --map " + temp_dir("full") +
+  const auto j = replay_and_eval("full", kLogs + "drive_maze.log", "--num-particles 500 --initial-pose-from-truth --particles-every 20",
+                                 "--align none --log " + kLogs + "drive_maze.log --map " + temp_dir("full") +
                                      "/map.map --particles " + temp_dir("full") + "/particles.txt");
   EXPECT_LE(j["pose_error"]["translation_m"]["rms"].get<double>(), 0.03);
   EXPECT_LE(j["pose_error"]["rotation_deg"]["rms"].get<double>(), 1.5);
@@ -55,9 +55,9 @@ TEST(DriveMaze, FullSlam500Particles) {
 }
 
 TEST(DriveMaze, FullSlam500ParticlesFullRays) {
-  const auto j = replay_and_eval("full_rays", kLogs + "drive_maze_full_rays.lcm",
+  const auto j = replay_and_eval("full_rays", kLogs + "drive_maze_full_rays.log",
                                  "--num-particles 500 --initial-pose-from-truth --config " + kRepo + "/src/slam/config/full_rays.yaml",
-                                 "--align none --log " + kLogs + "drive_maze_full_rays.lcm");
+                                 "--align none --log " + kLogs + "drive_maze_full_rays.log");
   EXPECT_LE(j["pose_error"]["translation_m"]["rms"].get<double>(), 0.03);
   EXPECT_LE(j["pose_error"]["rotation_deg"]["rms"].get<double>(), 1.5);
 }
@@ -67,7 +67,7 @@ TEST(DriveMaze, RelocalizationFrom20SeededStarts) {
   for (int k = 1; k <= 20; ++k) {
     const double skip = static_cast<int>(k * 73 % 300) / 10.0;  // start at different places of the circuit
     const std::string out = temp_dir("reloc" + std::to_string(k));
-    const RunResult r = run(kBin + "/mbot_slam --replay " + kLogs + "drive_maze.lcm --localization-only --map " + kLogs +
+    const RunResult r = run(kBin + "/mbot_slam --replay " + kLogs + "drive_maze.log --localization-only --map " + kLogs +
                             "drive_maze.map --random-initial-pos --quiet --output-dir " + out + " --skip-seconds " +
                             std::to_string(skip) + " --filter.seed " + std::to_string(k));
     ASSERT_EQ(r.status, 0) << r.output;
@@ -85,7 +85,7 @@ TEST(DriveMaze, RelocalizationFrom20SeededStarts) {
 TEST(Replay, IsDeterministic) {
   const std::string a = temp_dir("det_a"), b = temp_dir("det_b");
   for (const auto& out : {a, b}) {
-    ASSERT_EQ(run(kBin + "/mbot_slam --replay " + kLogs + "drive_maze_full_rays.lcm --quiet --num-particles 300 --output-dir " + out).status, 0);
+    ASSERT_EQ(run(kBin + "/mbot_slam --replay " + kLogs + "drive_maze_full_rays.log --quiet --num-particles 300 --output-dir " + out).status, 0);
   }
   EXPECT_EQ(read_file(a + "/trajectory.tum"), read_file(b + "/trajectory.tum"));
   EXPECT_EQ(read_file(a + "/map.map"), read_file(b + "/map.map"));

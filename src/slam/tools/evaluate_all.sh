@@ -13,26 +13,26 @@ mkdir -p "$OUT"
 replay() { local name=$1 log=$2; shift 2; "$BIN/mbot_slam" --replay "$log" --quiet --output-dir "$OUT/$name" "$@"; }
 evaluate() { local name=$1; shift; echo "== $name"; "$BIN/slam_eval" --estimate "$OUT/$name/trajectory.tum" --output-dir "$OUT/$name" "$@"; }
 
-replay mapping_only "$LOGS/drive_maze.lcm" --mapping-only --pose-channel TRUE_POSE
+replay mapping_only "$LOGS/drive_maze.log" --mapping-only --pose-channel TRUE_POSE
 evaluate mapping_only --map "$OUT/mapping_only/map.map" --truth-map "$LOGS/drive_maze.map"
-replay localization "$LOGS/drive_maze.lcm" --localization-only --map "$LOGS/drive_maze.map" --initial-pose-from-truth
-evaluate localization --log "$LOGS/drive_maze.lcm" --align none
-replay full_slam "$LOGS/drive_maze.lcm" --num-particles 500 --initial-pose-from-truth --particles-every 20
-evaluate full_slam --log "$LOGS/drive_maze.lcm" --align none --map "$OUT/full_slam/map.map" \
+replay localization "$LOGS/drive_maze.log" --localization-only --map "$LOGS/drive_maze.map" --initial-pose-from-truth
+evaluate localization --log "$LOGS/drive_maze.log" --align none
+replay full_slam "$LOGS/drive_maze.log" --num-particles 500 --initial-pose-from-truth --particles-every 20
+evaluate full_slam --log "$LOGS/drive_maze.log" --align none --map "$OUT/full_slam/map.map" \
   --truth-map "$LOGS/drive_maze.map" --particles "$OUT/full_slam/particles.txt"
-replay full_slam_full_rays "$LOGS/drive_maze_full_rays.lcm" --num-particles 500 --initial-pose-from-truth \
+replay full_slam_full_rays "$LOGS/drive_maze_full_rays.log" --num-particles 500 --initial-pose-from-truth \
   --config "$CFG/full_rays.yaml"
-evaluate full_slam_full_rays --log "$LOGS/drive_maze_full_rays.lcm" --align none --map "$OUT/full_slam_full_rays/map.map" \
+evaluate full_slam_full_rays --log "$LOGS/drive_maze_full_rays.log" --align none --map "$OUT/full_slam_full_rays/map.map" \
   --truth-map "$LOGS/drive_maze_full_rays.map"
-replay drive_square "$LOGS/drive_square.lcm" --num-particles 300 --initial-pose-from-truth --particles-every 10
-evaluate drive_square --log "$LOGS/drive_square.lcm" --align none --map "$OUT/drive_square/map.map" \
+replay drive_square "$LOGS/drive_square.log" --num-particles 300 --initial-pose-from-truth --particles-every 10
+evaluate drive_square --log "$LOGS/drive_square.log" --align none --map "$OUT/drive_square/map.map" \
   --particles "$OUT/drive_square/particles.txt"
 
 echo "== relocalization: 20 seeded random starts on drive_maze"
 good=0
 for k in $(seq 1 20); do
   skip=$(( k * 73 % 300 )); skip="$((skip / 10)).$((skip % 10))"
-  replay "reloc_$k" "$LOGS/drive_maze.lcm" --localization-only --map "$LOGS/drive_maze.map" --random-initial-pos \
+  replay "reloc_$k" "$LOGS/drive_maze.log" --localization-only --map "$LOGS/drive_maze.map" --random-initial-pos \
     --skip-seconds "$skip" --filter.seed "$k"
   line=$(python3 - "$OUT/reloc_$k/report.json" <<'PY'
 import json, sys

@@ -32,7 +32,7 @@ firmware:
     timesync_timeout_s: 1
     timesync_grace_s: 0.015
     command_timeout_s: 0.5
-    max_wheel_speed: 2e+01
+    max_wheel_speed: 20
   plant:
     wheel_radius: 0.04185
     track_width: 0.15572
@@ -55,7 +55,7 @@ firmware:
     track_scale: 1
     slip_per_wheel_accel: 0.002
     max_slip: 0.5
-    imu_rate_hz: 2e+02
+    imu_rate_hz: 200
     gyro_noise_std: 0.003
     gyro_bias_initial: 0.002
     gyro_bias_walk: 0.0005
@@ -63,7 +63,7 @@ firmware:
     battery_volts: 11.1
     substep_s: 0.0005
   emulator:
-    rate_hz: 2.2e+02
+    rate_hz: 220
     seed: 1
     garbage_bytes_per_s: 0
   bridge:
@@ -115,7 +115,7 @@ sim:
     track_scale: 1
     slip_per_wheel_accel: 0.002
     max_slip: 0.5
-    imu_rate_hz: 2e+02
+    imu_rate_hz: 200
     gyro_noise_std: 0.003
     gyro_bias_initial: 0.002
     gyro_bias_walk: 0.0005
@@ -126,13 +126,13 @@ sim:
   start_y: 0
   start_theta: 0
   step_hz: 220
-  true_pose_hz: 1e+02
+  true_pose_hz: 100
   timesync_hz: 1
   start_utime: 1700000000000000
   seed: 1
 lidar:
   rotation_hz: 7
-  sample_rate: 8e+03
+  sample_rate: 8000
   keep_every: 4
   full_rays: false
   min_range: 0.15
@@ -152,7 +152,7 @@ motion:
     kp: 4
     k_alpha: 5.5
     k_beta: 0
-    turn_in_place_angle_deg: 6e+01
+    turn_in_place_angle_deg: 60
     position_tolerance: 0.03
     heading_tolerance_deg: 5
     align_final_heading: true
@@ -188,11 +188,11 @@ exploration:
 # src/slam/config/*.yaml.
 slam:
   mapping:
-    width_m: 2e+01
-    height_m: 2e+01
+    width_m: 20
+    height_m: 20
     meters_per_cell: 0.025
-    origin_x: -1e+01
-    origin_y: -1e+01
+    origin_x: -10
+    origin_y: -10
     hit_odds: 3
     miss_odds: 2
     max_laser_distance: 12

@@ -26,6 +26,7 @@
 #include "common/lcm_log.hpp"
 #include "common/map_file.hpp"
 #include "common/params.hpp"
+#include "common/robot_model.hpp"
 #include "common/time.hpp"
 #include "slam/evaluation.hpp"
 #include "slam/grid_crop.hpp"
@@ -402,6 +403,17 @@ int main(int argc, char** argv) {
   CLI::App app{"mbot_slam: particle-filter SLAM (live on LCM, or --replay LOG)"};
   Options o;
   SlamParams params;
+  // The lidar mount comes from the robot model (urdf/mbot_classic.urdf); the config file or the
+  // flags override it (e.g. for datasets recorded with another robot).
+  try {
+    const RobotModel& robot = default_robot_model();
+    params.lidar_offset_x = robot.lidar_mount.x;
+    params.lidar_offset_y = robot.lidar_mount.y;
+    params.lidar_offset_yaw = robot.lidar_mount.theta;
+  } catch (const RobotModelError& e) {
+    std::fprintf(stderr, "mbot_slam: %s\n", e.what());
+    return 2;
+  }
   botlab::params::Binder binder(app);
   binder.bind("slam", params);
   add_lcm_url_option(app, o.lcm_url);

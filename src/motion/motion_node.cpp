@@ -52,7 +52,33 @@ void MotionNode::on_slam_pose(const mbot_lcm_msgs::pose2D_t& pose, int64_t now) 
   slam_received_ = now;
 }
 
-void MotionNode::on_odometry(const mbot_lcm_msgs::pose2D_t& pose, int64_t) { odometry_ = pose; }
+void MotionNode::on_odometry(const mbot_lcm_msgs::pose2D_t& pose, int64_t) {
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) return;
+  odometry_ = pose;
+  if (!odometry_history_.empty() && pose.utime <= odometry_history_.back().utime) {
+    odometry_history_.clear();  // the odometry clock went back (reset, new timesync): start over
+  }
+  odometry_history_.push_back(stamped(pose));
+  while (odometry_history_.size() > 2 && odometry_history_.back().utime - odometry_history_.front().utime > 1'000'000) {
+    odometry_history_.pop_front();
+  }
+}
+
+std::optional<Pose2D> MotionNode::current_pose(int64_t now) const {
+  if (!using_slam(now)) {
+    if (odometry_) return from_lcm(*odometry_);
+    return std::nullopt;
+  }
+  const Pose2D slam = from_lcm(*slam_pose_);
+  const int64_t t = slam_pose_->utime;
+  if (odometry_history_.size() < 2 || t < odometry_history_.front().utime || t > odometry_history_.back().utime) {
+    return slam;
+  }
+  size_t i = 1;
+  while (i + 1 < odometry_history_.size() && odometry_history_[i].utime < t) ++i;
+  const Pose2D odom_then = interpolate(odometry_history_[i - 1], odometry_history_[i], t);
+  return compose(slam, relative(odom_then, odometry_history_.back().pose));
+}
 
 void MotionNode::on_timesync(const mbot_lcm_msgs::timestamp_t&, int64_t) { synced_ = true; }
 
@@ -67,9 +93,9 @@ std::optional<mbot_lcm_msgs::twist2D_t> MotionNode::tick(int64_t now) {
   }
   mbot_lcm_msgs::twist2D_t cmd{};
   cmd.utime = now;
-  const std::optional<mbot_lcm_msgs::pose2D_t>& pose = using_slam(now) ? slam_pose_ : odometry_;
+  const std::optional<Pose2D> pose = current_pose(now);
   if (pose && controller_.has_path()) {
-    const VelocityCommand v = controller_.update(from_lcm(*pose));
+    const VelocityCommand v = controller_.update(*pose);
     cmd.vx = static_cast<float>(v.v);
     cmd.wz = static_cast<float>(v.omega);
   }

@@ -2,7 +2,8 @@
 // The logic of mbot_motion_controller without I/O: it takes the messages the process receives
 // and the current time, and says what to publish. Follows CONTROLLER_PATH with the carrot
 // controller using SLAM_POSE while SLAM publishes it (fresher than slam_pose_timeout), else
-// MBOT_ODOMETRY; publishes nothing before the first MBOT_TIMESYNC; acknowledges every accepted
+// MBOT_ODOMETRY; a SLAM pose is brought up to date with the odometry since its stamp (SLAM
+// publishes once per scan, ~7 Hz: at 0.4 m/s the raw pose is up to 6 cm old); publishes nothing before the first MBOT_TIMESYNC; acknowledges every accepted
 // path (mbot_message_received_t with creation_time = path.utime); an empty path stops the robot.
 #include <mbot_lcm_msgs/mbot_message_received_t.hpp>
 #include <mbot_lcm_msgs/path2D_t.hpp>
@@ -11,8 +12,10 @@
 #include <mbot_lcm_msgs/twist2D_t.hpp>
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 
+#include "common/pose2d.hpp"
 #include "motion/carrot_controller.hpp"
 
 namespace botlab::motion {
@@ -49,6 +52,9 @@ class MotionNode {
   const CarrotController& controller() const { return controller_; }
   bool synced() const { return synced_; }
   bool using_slam(int64_t now) const;
+  /// The pose the controller uses now: the SLAM pose moved on by the odometry since its stamp
+  /// (when odometry covers that stamp), else the raw SLAM pose; odometry when SLAM is stale.
+  std::optional<Pose2D> current_pose(int64_t now) const;
   int64_t rejected_paths() const { return rejected_paths_; }
   int64_t paths_accepted() const { return paths_accepted_; }
   const MotionNodeParams& params() const { return params_; }
@@ -58,6 +64,7 @@ class MotionNode {
   CarrotController controller_;
   bool synced_ = false;
   std::optional<mbot_lcm_msgs::pose2D_t> slam_pose_, odometry_;
+  std::deque<StampedPose> odometry_history_;  // the last second of odometry, by utime
   int64_t slam_received_ = 0;
   int64_t current_path_utime_ = -1;
   int32_t current_path_length_ = -1;

@@ -54,6 +54,28 @@ TEST(MotionNode, PrefersFreshSlamPoseElseOdometry) {
   EXPECT_GT(node.tick(1000 + 600000)->vx, 0.0f) << "stale SLAM pose: odometry is used";
 }
 
+TEST(MotionNode, SlamPoseIsBroughtUpToDateWithOdometry) {
+  MotionNode node;
+  node.on_timesync({}, 0);
+  // Odometry drives +x at 0.5 m/s from (0, 0) in its own frame; SLAM (another frame: rotated by
+  // 90 degrees, offset) stamped at t = 0.1 s is received at t = 0.2 s.
+  for (int64_t t = 0; t <= 200000; t += 5000) node.on_odometry(to_lcm(Pose2D{0.5 * t * 1e-6, 0, 0}, t), t);
+  node.on_slam_pose(to_lcm(Pose2D{1.0, 2.0, M_PI / 2}, 100000), 200000);
+  const auto p = node.current_pose(200000);
+  ASSERT_TRUE(p);
+  EXPECT_NEAR(p->x, 1.0, 1e-6);   // 5 cm further along the SLAM heading (+y)
+  EXPECT_NEAR(p->y, 2.05, 1e-6);
+  EXPECT_NEAR(p->theta, M_PI / 2, 1e-6);
+  // A SLAM stamp the odometry does not cover: the SLAM pose as it is.
+  node.on_slam_pose(to_lcm(Pose2D{1.0, 2.0, 0.0}, 900000), 200000);
+  EXPECT_NEAR(node.current_pose(200000)->x, 1.0, 1e-9);
+  // Non-finite odometry is ignored.
+  mbot_lcm_msgs::pose2D_t bad = to_lcm(Pose2D{0, 0, 0}, 210000);
+  bad.x = NAN;
+  node.on_odometry(bad, 210000);
+  EXPECT_TRUE(std::isfinite(node.current_pose(700000)->x));
+}
+
 TEST(MotionNode, MalformedPathsAreRefusedAndCounted) {
   MotionNode node;
   node.on_timesync({}, 0);

@@ -5,7 +5,8 @@
 #   mbot_sim (emulated Pico on a pty, LIDAR, TRUE_POSE) <-pty-> mbot_lcm_serial (the real bridge)
 #   mbot_slam (full SLAM)   exploration   mbot_motion_controller   lcm-logger (the run's log)
 #
-# Usage: scripts/explore_sim.sh --out DIR [--seed N] [--columns C] [--rows R] [--openings K] [--timeout S]
+# Usage: scripts/explore_sim.sh --out DIR [--seed N] [--columns C] [--rows R] [--openings K]
+#          [--timeout S] [--scan-time S (exploration's pause per target, default 10 s)]
 #          [--lcm-url URL] [--sim-seed N] [--lidar-seed N] [--bin DIR]
 #          [--sim-args "..."] [--slam-args "..."] [--exploration-args "..."] [--motion-args "..."]
 #          (extra flags for mbot_sim, mbot_slam, exploration, mbot_motion_controller; each replaces
@@ -42,6 +43,7 @@ SIM_ARGS=""
 SLAM_ARGS="--sensor.likelihood_scale 1"
 EXPLORATION_ARGS="--planning.min_distance_to_obstacle 0.15"
 MOTION_ARGS="--carrot.lookahead 0.12"
+SCAN_TIME=""
 
 usage() { sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 while [ $# -gt 0 ]; do
@@ -59,11 +61,13 @@ while [ $# -gt 0 ]; do
     --sim-args) SIM_ARGS="$2"; shift 2 ;;
     --slam-args) SLAM_ARGS="$2"; shift 2 ;;
     --exploration-args) EXPLORATION_ARGS="$2"; shift 2 ;;
+    --scan-time) SCAN_TIME="$2"; shift 2 ;;
     --motion-args) MOTION_ARGS="$2"; shift 2 ;;
     -h|--help) usage ;;
     *) echo "explore_sim.sh: unknown option $1" >&2; usage ;;
   esac
 done
+[ -n "$SCAN_TIME" ] && EXPLORATION_ARGS="$EXPLORATION_ARGS --scan_time_s $SCAN_TIME"
 [ -n "$OUT" ] || { echo "explore_sim.sh: --out DIR is required" >&2; exit 2; }
 case "$URL" in *ttl=0*) ;; *) echo "explore_sim.sh: the LCM URL must have ttl=0 ($URL)" >&2; exit 2 ;; esac
 for prog in mbot_sim mbot_lcm_serial mbot_slam exploration mbot_motion_controller sim_world_tool explore_eval; do

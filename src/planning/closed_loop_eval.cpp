@@ -86,6 +86,7 @@ void RunRecorder::add(const LogEvent& ev) {
       return;
     }
     s.last_true = stamped(*m);
+    if (s.completed_us >= 0 && !s.true_at_completed) s.true_at_completed = s.last_true;
     if (true_count_++ % stride_ == 0) s.true_path.push_back(*s.last_true);
   } else if (ch == channels::kSlamPose) {
     const auto m = ev.decode<mbot_lcm_msgs::pose2D_t>();
@@ -157,6 +158,7 @@ RunEvaluation evaluate_run(const RunSummary& run, const OccupancyGrid& truth, co
   e.home = run.true_path.front().pose;
   e.final_true_pose = run.last_true->pose;
   e.home_distance = distance(*e.home, *e.final_true_pose);
+  if (run.true_at_completed) e.home_distance_at_completed = distance(*e.home, run.true_at_completed->pose);
   if (run.last_slam) e.slam_error_at_end = distance(run.last_slam->pose, *e.final_true_pose);
   e.coverage = compute_coverage(truth, {e.home->x, e.home->y}, *run.final_map);
   for (size_t i = 1; i < run.true_path.size(); ++i) e.driven_distance += distance(run.true_path[i - 1].pose, run.true_path[i].pose);

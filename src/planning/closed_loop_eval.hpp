@@ -61,6 +61,7 @@ struct RunSummary {
   std::vector<StampedPose> true_path;      // TRUE_POSE (every path_stride-th; utime from the message)
   std::vector<StampedPose> slam_path;      // SLAM_POSE (every path_stride-th)
   std::optional<StampedPose> last_true, last_slam;  // the latest of each
+  std::optional<StampedPose> true_at_completed;     // the first TRUE_POSE logged after COMPLETED
 
   bool completed() const { return completed_us >= 0; }
   bool failed() const { return failed_us >= 0; }
@@ -93,6 +94,7 @@ struct RunEvaluation {
   bool failed = false;
   Coverage coverage;
   std::optional<double> home_distance;        // m, from TRUE_POSE
+  std::optional<double> home_distance_at_completed;  // m, TRUE_POSE when COMPLETED was published
   std::optional<double> slam_error_at_end;    // m, |SLAM_POSE - TRUE_POSE| at the end
   std::optional<Pose2D> home;                 // ground truth at the start
   std::optional<Pose2D> final_true_pose;

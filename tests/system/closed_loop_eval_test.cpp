@@ -128,6 +128,8 @@ TEST(RunSummary, ReadsALogAndEvaluatesTheTargets) {
     }
     w.write_message(t, channels::kExplorationStatus,
                     status(t, exploration_status_t::STATE_COMPLETED_EXPLORATION, exploration_status_t::STATUS_COMPLETE));
+    t += 100'000;
+    w.write_message(t, channels::kTruePose, pose(t, 0.52, 0.5));  // the robot settles after COMPLETED
   }
   bool truncated = true;
   const RunSummary run = summarize_log(path.string(), &truncated, 3);
@@ -139,23 +141,29 @@ TEST(RunSummary, ReadsALogAndEvaluatesTheTargets) {
   EXPECT_EQ(run.exploring_us, 3'000'000);
   EXPECT_EQ(run.completed_us, 5'000'000);
   ASSERT_TRUE(run.last_true);
-  EXPECT_NEAR(run.last_true->pose.x, 0.53, 1e-6);  // the last pose even between strides
-  EXPECT_EQ(run.true_path.size(), 7u);              // 21 poses, every 3rd
+  EXPECT_NEAR(run.last_true->pose.x, 0.52, 1e-6);  // the last pose even between strides
+  EXPECT_EQ(run.true_path.size(), 8u);              // 22 poses, every 3rd
+  ASSERT_TRUE(run.true_at_completed);
+  EXPECT_NEAR(run.true_at_completed->pose.x, 0.52, 1e-6);
 
   const RunEvaluation ev = evaluate_run(run, truth);
   ASSERT_TRUE(ev.home_distance);
-  EXPECT_NEAR(*ev.home_distance, 0.03, 1e-6);
+  EXPECT_NEAR(*ev.home_distance, 0.02, 1e-6);
+  ASSERT_TRUE(ev.home_distance_at_completed);
+  EXPECT_NEAR(*ev.home_distance_at_completed, 0.02, 1e-6);
   EXPECT_NEAR(ev.exploring_s, 2.0, 1e-9);
   EXPECT_NEAR(ev.total_s, 4.0, 1e-9);
   EXPECT_NEAR(ev.coverage.explored_share, 1.0, 1e-12);  // the left room, all free in the map
   EXPECT_TRUE(ev.passed());
-  EXPECT_FALSE(evaluate_run(run, truth, Targets{0.95, 0.02}).passed());  // 3 cm > 2 cm
+  EXPECT_FALSE(evaluate_run(run, truth, Targets{0.95, 0.015}).passed());  // 2 cm > 1.5 cm
   EXPECT_FALSE(evaluate_run(run, truth, Targets{1.01, 0.05}).passed());
 
   // Cut the log in the middle of an event: what was read is kept and the tail reported.
   const auto cut = temp_path("cut.lcm");
   std::filesystem::copy_file(path, cut, std::filesystem::copy_options::overwrite_existing);
-  std::filesystem::resize_file(cut, std::filesystem::file_size(path) - 7);
+  // The last event is a TRUE_POSE (28-byte header + 9-byte channel + 28-byte pose2D_t = 65 bytes):
+  // cut it off and 7 bytes of the COMPLETED status before it.
+  std::filesystem::resize_file(cut, std::filesystem::file_size(path) - 65 - 7);
   bool cut_truncated = false;
   const RunSummary partial = summarize_log(cut.string(), &cut_truncated);
   EXPECT_TRUE(cut_truncated);

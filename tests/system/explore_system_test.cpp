@@ -95,13 +95,15 @@ bool wait_for_file_content(const fs::path& p, const std::string& text, double ti
 
 }  // namespace
 
-// A 3 x 2 tile maze (1.83 m x 1.22 m), explored to COMPLETED and home again.
+// A 3 x 3 tile maze (1.83 m x 1.83 m, no extra openings: inner walls and dead ends), explored to
+// COMPLETED and home again. Scanning 2 s per target instead of the report's 10 s keeps it short.
 TEST(ExploreSystem, SmallMazeCompletesExploresAndReturnsHome) {
   const fs::path dir = fresh_dir("explore");
-  const pid_t pid = spawn({"/bin/bash", kScript, "--out", dir.string(), "--seed", "3", "--columns", "3", "--rows", "2",
-                           "--lcm-url", "udpm://239.255.76.67:7780?ttl=0", "--bin", BOTLAB_BIN_DIR, "--timeout", "300"},
+  const pid_t pid = spawn({"/bin/bash", kScript, "--out", dir.string(), "--seed", "2", "--columns", "3", "--rows", "3",
+                           "--openings", "0", "--scan-time", "2", "--lcm-url", "udpm://239.255.76.67:7780?ttl=0",
+                           "--bin", BOTLAB_BIN_DIR, "--timeout", "240"},
                           dir / "script.out");
-  const int code = wait_exit(pid, 420.0);
+  const int code = wait_exit(pid, 300.0);
   const std::string out = read_file(dir / "script.out");
   std::cout << out;
   EXPECT_EQ(code, 0) << out << "\nexploration log:\n" << read_file(dir / "exploration.log");
@@ -113,7 +115,7 @@ TEST(ExploreSystem, SmallMazeCompletesExploresAndReturnsHome) {
   ASSERT_FALSE(report["home_distance_m"].is_null());
   EXPECT_LE(report["home_distance_m"].get<double>(), 0.05);
   EXPECT_GT(report["paths_confirmed"].get<int64_t>(), 0);
-  EXPECT_GT(report["reachable_area_m2"].get<double>(), 1.5);  // the whole 3 x 2 maze, not one room
+  EXPECT_GT(report["reachable_area_m2"].get<double>(), 2.5);  // the whole 3 x 3 maze, not one room
   EXPECT_TRUE(fs::exists(dir / "map.png"));
   std::cout << report.dump(2) << "\n";
 }

@@ -103,6 +103,8 @@ int main(int argc, char** argv) {
   j["explored_cells"] = ev.coverage.explored_cells;
   j["reachable_area_m2"] = ev.coverage.reachable_area_m2;
   j["home_distance_m"] = ev.home_distance ? nlohmann::json(*ev.home_distance) : nlohmann::json(nullptr);
+  j["home_distance_at_completed_m"] =
+      ev.home_distance_at_completed ? nlohmann::json(*ev.home_distance_at_completed) : nlohmann::json(nullptr);
   j["slam_error_at_end_m"] = ev.slam_error_at_end ? nlohmann::json(*ev.slam_error_at_end) : nlohmann::json(nullptr);
   j["home"] = pose_json(ev.home);
   j["final_true_pose"] = pose_json(ev.final_true_pose);

@@ -37,12 +37,14 @@ LIDAR_SEED=1
 # - Planning: a clearance of exactly the robot radius (0.1 m; the footprint is 0.1025 m) leaves
 #   no room for localisation and control error: the robot touched posts. 0.15 m keeps a margin.
 # - Motion: a 0.25 m carrot cuts the inside of corners by several cm, right where paths bend
-#   around posts and wall ends; 0.12 m follows the planned path closely.
+#   around posts and wall ends; 0.12 m follows the planned path closely. Its 3 cm position
+#   tolerance, on top of the SLAM error, left the robot 3.2-3.9 cm from the true home (with the
+#   exploration's 5 cm home tolerance on SLAM_POSE); 1.5 cm leaves room for the SLAM error.
 # - Exploration: scan_time_s is the report's 10 s unless --exploration-args says otherwise.
 SIM_ARGS=""
 SLAM_ARGS="--sensor.likelihood_scale 1"
 EXPLORATION_ARGS="--planning.min_distance_to_obstacle 0.15"
-MOTION_ARGS="--carrot.lookahead 0.12"
+MOTION_ARGS="--carrot.lookahead 0.12 --carrot.position_tolerance 0.015"
 SCAN_TIME=""
 
 usage() { sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }

@@ -118,6 +118,7 @@ TEST(ExploreSystem, SmallMazeCompletesExploresAndReturnsHome) {
   EXPECT_GT(report["reachable_area_m2"].get<double>(), 2.5);  // the whole 3 x 3 maze, not one room
   EXPECT_TRUE(fs::exists(dir / "map.png"));
   std::cout << report.dump(2) << "\n";
+  if (!HasFailure()) fs::remove_all(dir);  // the log holds every SLAM_MAP: keep it only to debug
 }
 
 // Interrupted while running: every process of the stack is stopped, none left behind.
@@ -133,6 +134,7 @@ TEST(ExploreSystem, InterruptStopsEveryProcess) {
   kill(pid, SIGTERM);
   EXPECT_EQ(wait_exit(pid, 30.0), 130) << read_file(dir / "script.out");
   EXPECT_TRUE(processes_mentioning(dir.string()).empty()) << "orphans: " << processes_mentioning(dir.string()).front();
+  if (!HasFailure()) fs::remove_all(dir);
 }
 
 TEST(ExploreSystem, BadArgumentsAreUsageErrors) {
@@ -144,4 +146,5 @@ TEST(ExploreSystem, BadArgumentsAreUsageErrors) {
             2);
   EXPECT_EQ(wait_exit(spawn({"/bin/bash", kScript, "--out", dir.string(), "--bogus"}, dir / "c.out"), 30.0), 2);
   EXPECT_TRUE(processes_mentioning(dir.string()).empty());
+  fs::remove_all(dir);
 }

@@ -33,7 +33,7 @@ struct CalibrationRecord {
 };
 
 /// The report's Table II means (left = slot 0, right = slot 1; slot 2 unused, filled with valid
-/// placeholder values), all polarities +1. The compiled-in default and the plant's truth.
+/// filler values), all polarities +1. The compiled-in default and the plant's truth.
 CalibrationRecord table2_calibration();
 
 /// Packs into the 72-byte FRAM layout.

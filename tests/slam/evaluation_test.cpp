@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "slam/evaluation.hpp"
-#include "slam/grid_crop.hpp"
+#include "common/grid_crop.hpp"
 #include "slam/particle_filter.hpp"
 
 namespace botlab::slam {

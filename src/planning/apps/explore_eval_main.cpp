@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/cli.hpp"
+#include "common/grid_crop.hpp"
 #include "common/grid_image.hpp"
 #include "common/map_file.hpp"
 #include "planning/closed_loop_eval.hpp"
@@ -18,32 +19,6 @@ using namespace botlab;
 using namespace botlab::planning;
 
 namespace {
-
-/// The part of `grid` with known cells, plus `margin` cells; the whole grid if nothing is known.
-OccupancyGrid crop_known(const OccupancyGrid& grid, int margin) {
-  int x0 = grid.width(), y0 = grid.height(), x1 = -1, y1 = -1;
-  for (int y = 0; y < grid.height(); ++y) {
-    for (int x = 0; x < grid.width(); ++x) {
-      if (grid(x, y) != 0) {
-        x0 = std::min(x0, x);
-        x1 = std::max(x1, x);
-        y0 = std::min(y0, y);
-        y1 = std::max(y1, y);
-      }
-    }
-  }
-  if (x1 < 0) return grid;
-  x0 = std::max(0, x0 - margin);
-  y0 = std::max(0, y0 - margin);
-  x1 = std::min(grid.width() - 1, x1 + margin);
-  y1 = std::min(grid.height() - 1, y1 + margin);
-  const double m = grid.meters_per_cell();
-  OccupancyGrid out(x1 - x0 + 1, y1 - y0 + 1, m, grid.origin_x() + x0 * m, grid.origin_y() + y0 * m);
-  for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) out(x - x0, y - y0) = grid(x, y);
-  }
-  return out;
-}
 
 std::vector<Point2> points(const std::vector<StampedPose>& poses) {
   std::vector<Point2> out;
@@ -124,7 +99,7 @@ int main(int argc, char** argv) {
   try {
     std::filesystem::create_directories(out_dir);
     const std::filesystem::path out(out_dir);
-    const OccupancyGrid shown = crop_known(*run.final_map, 8);
+    const OccupancyGrid shown = crop_to_observed(*run.final_map, 8);
     const int scale = std::clamp(900 / std::max(shown.width(), shown.height()), 1, 6);
     viz::GridImage img(shown, scale);
     img.draw_path(points(run.slam_path), viz::kOrange, 1);

@@ -29,7 +29,7 @@
 #include "common/robot_model.hpp"
 #include "common/time.hpp"
 #include "slam/evaluation.hpp"
-#include "slam/grid_crop.hpp"
+#include "common/grid_crop.hpp"
 #include "slam_runner.hpp"
 
 namespace {

@@ -18,7 +18,7 @@
 #include "common/lcm_log.hpp"
 #include "common/map_file.hpp"
 #include "slam/evaluation.hpp"
-#include "slam/grid_crop.hpp"
+#include "common/grid_crop.hpp"
 
 namespace {
 using namespace botlab;

@@ -1,8 +1,8 @@
-#include "slam/grid_crop.hpp"
+#include "common/grid_crop.hpp"
 
 #include <algorithm>
 
-namespace botlab::slam {
+namespace botlab {
 
 OccupancyGrid crop_to_observed(const OccupancyGrid& grid, int margin) {
   int x0 = grid.width(), y0 = grid.height(), x1 = -1, y1 = -1;
@@ -28,4 +28,4 @@ OccupancyGrid crop_to_observed(const OccupancyGrid& grid, int margin) {
   return out;
 }
 
-}  // namespace botlab::slam
+}  // namespace botlab

@@ -1,12 +1,14 @@
-# botlab_add_test(NAME SOURCES... DEPS ... LABEL unit|integration [TIMEOUT s])
+# botlab_add_test(NAME SOURCES... DEPS ... LABEL unit|integration [TIMEOUT s] [SERIAL])
 # Tests live in tests/<area>/ beside the area they test. Label "unit" tests also run under the
-# sanitizer build in CI; "integration" tests may start processes and use LCM.
+# sanitizer build in CI; "integration" tests may start processes and use LCM. SERIAL marks a test
+# that runs the stack in real time: ctest runs it alone (RUN_SERIAL), so a parallel test run cannot
+# starve its processes of CPU.
 include(GoogleTest)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
 function(botlab_add_test name)
-  cmake_parse_arguments(ARG "" "LABEL;TIMEOUT" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "LABEL;TIMEOUT" "SOURCES;DEPS" ${ARGN})
   if(NOT ARG_LABEL)
     message(FATAL_ERROR "botlab_add_test(${name}): LABEL unit or integration is required")
   endif()
@@ -21,8 +23,12 @@ function(botlab_add_test name)
     BOTLAB_SHARED_DIR="${BOTLAB_SHARED_DIR}"
     BOTLAB_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
   botlab_target_defaults(${name})
+  set(serial_property)
+  if(ARG_SERIAL)
+    set(serial_property RUN_SERIAL TRUE)
+  endif()
   gtest_discover_tests(${name}
-    PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT}
+    PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT} ${serial_property}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -19,7 +19,7 @@ include(BotlabLcmTypes)   # botlab_lcmtypes target (generated C++ and Python)
 include(BotlabTesting)    # botlab_add_test(), botlab_add_benchmark()
 
 set(BOTLAB_REPO_DIR ${PROJECT_SOURCE_DIR})
-set(BOTLAB_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared CACHE PATH "Shared benchmark data (../shared)")
+set(BOTLAB_DATA_DIR ${PROJECT_SOURCE_DIR}/data)  # the public data sets the tests and tools use (data/SOURCES.md)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(src/common)

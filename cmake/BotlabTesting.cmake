@@ -20,7 +20,7 @@ function(botlab_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/support/
   target_compile_definitions(${name} PRIVATE
     BOTLAB_REPO_DIR="${PROJECT_SOURCE_DIR}"
-    BOTLAB_SHARED_DIR="${BOTLAB_SHARED_DIR}"
+    BOTLAB_DATA_DIR="${BOTLAB_DATA_DIR}"
     BOTLAB_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
   botlab_target_defaults(${name})
   set(serial_property)
@@ -42,7 +42,7 @@ function(botlab_add_benchmark name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE
     BOTLAB_REPO_DIR="${PROJECT_SOURCE_DIR}"
-    BOTLAB_SHARED_DIR="${BOTLAB_SHARED_DIR}")
+    BOTLAB_DATA_DIR="${BOTLAB_DATA_DIR}")
   botlab_target_defaults(${name})
   add_test(NAME ${name} COMMAND ${name} ${ARG_ARGS})
   set_tests_properties(${name} PROPERTIES LABELS bench TIMEOUT ${ARG_TIMEOUT})

@@ -15,7 +15,7 @@ botlab_library(botlab_sim
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
 
 botlab_executable(make_logs SOURCES apps/make_logs_main.cpp DEPS botlab_sim)
-target_compile_definitions(make_logs PRIVATE BOTLAB_SHARED_DIR_DEFAULT="${BOTLAB_SHARED_DIR}")
+target_compile_definitions(make_logs PRIVATE BOTLAB_DATA_DIR_DEFAULT="${BOTLAB_DATA_DIR}")
 botlab_executable(sim_log_plot SOURCES apps/log_plot_main.cpp DEPS botlab_viz)
 botlab_executable(square_figures SOURCES apps/square_figures_main.cpp DEPS botlab_sim)
 botlab_executable(mbot_sim SOURCES apps/sim_main.cpp DEPS botlab_sim botlab_firmware_link)

@@ -15,11 +15,11 @@ const std::vector<std::string>& scenario_names() {
   return names;
 }
 
-Scenario make_scenario(const std::string& name, const std::string& shared_dir) {
+Scenario make_scenario(const std::string& name, const std::string& data_dir) {
   Scenario s;
   s.name = name;
   s.run.channels = log_channels();
-  const std::string maps = shared_dir + "/data/botlab_maps/";
+  const std::string maps = data_dir + "/botlab_maps/";
   if (name == "center_maze") {
     s.world = load_world(maps + "convex_10mx10m_5cm.map");
     s.sim.seed = 11;

@@ -25,8 +25,8 @@ struct Scenario {
 };
 
 const std::vector<std::string>& scenario_names();
-/// Throws std::invalid_argument for an unknown name. `shared_dir` holds data/botlab_maps.
-Scenario make_scenario(const std::string& name, const std::string& shared_dir);
+/// Throws std::invalid_argument for an unknown name. `data_dir` holds botlab_maps/ (the repository's data/).
+Scenario make_scenario(const std::string& name, const std::string& data_dir);
 
 /// Runs a scenario with the firmware robot; messages go to `sink`.
 OfflineResult run_scenario(const Scenario& scenario, const MessageSink& sink);

@@ -13,16 +13,16 @@ int main(int argc, char** argv) {
   CLI::App app{"make_logs: regenerate botlab's simulated LCM logs from fixed seeds"};
   std::string out_dir = "logs";
   std::vector<std::string> only;
-  std::string shared_dir = BOTLAB_SHARED_DIR_DEFAULT;
+  std::string data_dir = BOTLAB_DATA_DIR_DEFAULT;
   app.add_option("--out", out_dir, "output directory");
   app.add_option("--only", only, "scenario names (default: all)");
-  app.add_option("--shared-dir", shared_dir, "the shared data directory (holds data/botlab_maps)");
+  app.add_option("--data-dir", data_dir, "the data directory (holds botlab_maps/)");
   CLI11_PARSE(app, argc, argv);
   if (only.empty()) only = sim::scenario_names();
   try {
     std::filesystem::create_directories(out_dir);
     for (const std::string& name : only) {
-      const sim::Scenario s = sim::make_scenario(name, shared_dir);
+      const sim::Scenario s = sim::make_scenario(name, data_dir);
       Stopwatch sw;
       const std::string stem = out_dir + "/" + name;
       const sim::OfflineResult r = sim::write_scenario_log(s, stem + ".log", stem);

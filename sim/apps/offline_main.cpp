@@ -1,6 +1,6 @@
 // sim_offline: one offline run with any world, path, seeds and parameters, written to an LCM log
 // with its ground-truth map beside it (make_logs writes the fixed, committed ones).
-//   sim_offline --out run.lcm --path square --loops 2 --sim.world ../shared/data/botlab_maps/drive_square_10mx10m_5cm.map
+//   sim_offline --out run.lcm --path square --loops 2 --sim.world data/botlab_maps/drive_square_10mx10m_5cm.map
 //   sim_offline --out maze.lcm --path maze --sim.maze.seed 9 --lidar.full_rays true --duration 30
 #include <filesystem>
 #include <spdlog/spdlog.h>

@@ -205,7 +205,9 @@ std::string read_all(const std::string& path) {
 
 CarmenLog read_carmen_file(const std::string& path) {
   const std::string text = read_all(path);
-  const bool json = path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+  const bool gz = path.ends_with(".gz");
+  const std::string name = gz ? path.substr(0, path.size() - 3) : path;
+  const bool json = name.size() > 5 && name.ends_with(".json");
   if (json) {
     try {
       return parse_intel_json(text);

@@ -39,7 +39,8 @@ CarmenLog parse_carmen(const std::string& text);
 /// Parses the Intel JSON subset. A document that is not JSON or lacks "map" throws
 /// std::runtime_error; malformed entries are skipped and counted.
 CarmenLog parse_intel_json(const std::string& text);
-/// Reads a file by its name: *.json as JSON, *.gz through gzip -dc, anything else as CARMEN text.
+/// Reads a file by its name: *.gz through gzip -dc first, then *.json (or *.json.gz) as JSON, anything
+/// else as CARMEN text.
 /// Throws std::runtime_error if it cannot be read.
 CarmenLog read_carmen_file(const std::string& path);
 

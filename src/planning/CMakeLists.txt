@@ -7,7 +7,7 @@ botlab_executable(astar_test SOURCES apps/astar_test_main.cpp DEPS botlab_planni
 botlab_executable(astar_bench SOURCES apps/astar_bench_main.cpp DEPS botlab_planning)
 botlab_executable(motion_planning_server SOURCES apps/motion_planning_server_main.cpp DEPS botlab_planning)
 botlab_executable(exploration SOURCES apps/exploration_main.cpp DEPS botlab_planning)
-target_compile_definitions(astar_test PRIVATE BOTLAB_DEFAULT_SHARED_DIR="${BOTLAB_SHARED_DIR}")
+target_compile_definitions(astar_test PRIVATE BOTLAB_DEFAULT_DATA_DIR="${BOTLAB_DATA_DIR}")
 
 # Closed loop (issue 6): evaluation of a whole exploration run from its LCM log.
 botlab_library(botlab_closed_loop_eval SOURCES closed_loop_eval.cpp PUBLIC_DEPS botlab_common)

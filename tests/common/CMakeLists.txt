@@ -6,6 +6,6 @@ botlab_add_test(common_test
 botlab_add_test(viz_test SOURCES grid_image_test.cpp DEPS botlab_viz LABEL unit)
 botlab_add_benchmark(common_bench SOURCES common_bench.cpp DEPS botlab_common)
 add_test(NAME botlab_selfcheck_runs
-  COMMAND botlab_selfcheck --maps ${BOTLAB_SHARED_DIR}/data/botlab_maps --output-dir ${CMAKE_BINARY_DIR}/out/selfcheck)
+  COMMAND botlab_selfcheck --maps ${BOTLAB_DATA_DIR}/botlab_maps --output-dir ${CMAKE_BINARY_DIR}/out/selfcheck)
 set_tests_properties(botlab_selfcheck_runs PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "received the same message")

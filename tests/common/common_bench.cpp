@@ -11,7 +11,7 @@
 using namespace botlab;
 
 static void BM_ParseMapFile(benchmark::State& state) {
-  std::ifstream in(std::string(BOTLAB_SHARED_DIR) + "/data/botlab_astar/wide.map");
+  std::ifstream in(std::string(BOTLAB_DATA_DIR) + "/botlab_astar/wide.map");
   std::stringstream buf;
   buf << in.rdbuf();
   const std::string text = buf.str();

@@ -43,7 +43,7 @@ TEST(MapFile, TextRoundTrip) {
 }
 
 TEST(MapFile, LoadsTheCourseMaps) {
-  const OccupancyGrid g = load_map_file(std::string(BOTLAB_SHARED_DIR) + "/data/botlab_astar/maze.map");
+  const OccupancyGrid g = load_map_file(std::string(BOTLAB_DATA_DIR) + "/botlab_astar/maze.map");
   EXPECT_EQ(g.width(), 200);
   EXPECT_EQ(g.height(), 200);
   EXPECT_DOUBLE_EQ(g.meters_per_cell(), 0.05);

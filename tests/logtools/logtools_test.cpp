@@ -15,7 +15,7 @@
 namespace botlab::logtools {
 namespace {
 
-const std::string kCarmen = std::string(BOTLAB_SHARED_DIR) + "/data/carmen/";
+const std::string kCarmen = std::string(BOTLAB_DATA_DIR) + "/carmen/";
 
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("botlab_logtools_" + name)).string();
@@ -69,8 +69,8 @@ TEST(Carmen, JsonSubsetAndBadJson) {
 }
 
 TEST(Carmen, ConvertsEveryDatasetFile) {
-  for (const char* name : {"mit-csail.clf", "csail.corrected.log", "intel-corrected.log.gz", "intel_gfs_rawodom_910.json",
-                           "intel_corrected_log_910.json"}) {
+  for (const char* name : {"mit-csail.clf.gz", "csail.corrected.log.gz", "intel-corrected.log.gz", "intel_gfs_rawodom_910.json.gz",
+                           "intel_corrected_log_910.json.gz"}) {
     const CarmenLog log = read_carmen_file(kCarmen + name);
     EXPECT_GT(log.scans.size(), 400u) << name;
     EXPECT_EQ(log.malformed_total(), 0) << name;
@@ -89,8 +89,8 @@ TEST(Carmen, ConvertsEveryDatasetFile) {
 }
 
 TEST(Carmen, TruthMatchesByTimeAndByRanges) {
-  const CarmenLog raw = read_carmen_file(kCarmen + "mit-csail.clf");
-  const CarmenLog corrected = read_carmen_file(kCarmen + "csail.corrected.log");
+  const CarmenLog raw = read_carmen_file(kCarmen + "mit-csail.clf.gz");
+  const CarmenLog corrected = read_carmen_file(kCarmen + "csail.corrected.log.gz");
   const std::string out = temp_path("csail.lcm");
   const auto stats = write_lcm_log(raw, &corrected, out, false);
   EXPECT_EQ(stats.truth, 406);  // every corrected scan found its original by its ranges
@@ -107,8 +107,8 @@ TEST(Carmen, TruthMatchesByTimeAndByRanges) {
   }
   EXPECT_EQ(lidar, 1988);
   std::filesystem::remove(out);
-  const CarmenLog intel = read_carmen_file(kCarmen + "intel_gfs_rawodom_910.json");
-  const CarmenLog intel_truth = read_carmen_file(kCarmen + "intel_corrected_log_910.json");
+  const CarmenLog intel = read_carmen_file(kCarmen + "intel_gfs_rawodom_910.json.gz");
+  const CarmenLog intel_truth = read_carmen_file(kCarmen + "intel_corrected_log_910.json.gz");
   EXPECT_EQ(write_lcm_log(intel, &intel_truth, out, false).truth, 910);
   std::filesystem::remove(out);
 }

@@ -11,15 +11,15 @@ add_dependencies(planning_process_test motion_planning_server exploration)
 
 # The programs themselves: astar_test must pass all cases; astar_bench must find every problem
 # of a scenario optimal (and exit 2 on a malformed file).
-add_test(NAME astar_test_all_cases_pass COMMAND astar_test --data-dir ${BOTLAB_SHARED_DIR}/data/botlab_astar)
+add_test(NAME astar_test_all_cases_pass COMMAND astar_test --data-dir ${BOTLAB_DATA_DIR}/botlab_astar)
 set_tests_properties(astar_test_all_cases_pass PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "27 of 27 cases passed")
 add_test(NAME astar_bench_maze_optimal COMMAND astar_bench -q
-  --map ${BOTLAB_SHARED_DIR}/data/movingai/maze-128-128-1.map
-  --scen ${BOTLAB_SHARED_DIR}/data/movingai/maze-128-128-1-random-1.scen)
+  --map ${BOTLAB_DATA_DIR}/movingai/maze-128-128-1.map
+  --scen ${BOTLAB_DATA_DIR}/movingai/maze-128-128-1-random-1.scen)
 set_tests_properties(astar_bench_maze_optimal PROPERTIES LABELS integration)
 add_test(NAME astar_bench_rejects_malformed_scen COMMAND astar_bench
-  --map ${BOTLAB_SHARED_DIR}/data/movingai/maze-32-32-2.map
-  --scen ${BOTLAB_SHARED_DIR}/data/movingai/maze-32-32-2.map)
+  --map ${BOTLAB_DATA_DIR}/movingai/maze-32-32-2.map
+  --scen ${BOTLAB_DATA_DIR}/movingai/maze-32-32-2.map)
 set_tests_properties(astar_bench_rejects_malformed_scen PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "astar_bench: .*expected a .version. line first")
 

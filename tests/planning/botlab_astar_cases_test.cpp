@@ -1,4 +1,4 @@
-// The six UMich botlab A* tests (shared/data/botlab_astar/) with the real pass rules: all pass.
+// The six UMich botlab A* tests (data/botlab_astar/) with the real pass rules: all pass.
 #include <gtest/gtest.h>
 
 #include "common/map_file.hpp"
@@ -11,7 +11,7 @@ using namespace botlab::planning;
 class BotlabAStarCases : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BotlabAStarCases, AllCasesPass) {
-  const std::string dir = std::string(BOTLAB_SHARED_DIR) + "/data/botlab_astar/";
+  const std::string dir = std::string(BOTLAB_DATA_DIR) + "/botlab_astar/";
   const OccupancyGrid map = load_map_file(dir + GetParam() + ".map");
   const std::vector<AStarCase> cases = load_astar_cases(dir + GetParam() + "_poses.txt");
   ASSERT_FALSE(cases.empty());
@@ -34,7 +34,7 @@ INSTANTIATE_TEST_SUITE_P(Six, BotlabAStarCases,
 
 TEST(BotlabAStarCases, AWrongExpectationIsReportedAsAFailure) {
   // The pass rule can fail: demand a path through the narrow constriction that is too narrow.
-  const std::string dir = std::string(BOTLAB_SHARED_DIR) + "/data/botlab_astar/";
+  const std::string dir = std::string(BOTLAB_DATA_DIR) + "/botlab_astar/";
   const OccupancyGrid map = load_map_file(dir + "narrow.map");
   AStarPlanner planner;
   planner.set_map(map);

@@ -1,4 +1,4 @@
-// Every problem of every Moving AI scenario file in shared/data/movingai/ must come out optimal.
+// Every problem of every Moving AI scenario file in data/movingai/ must come out optimal.
 // The unit label covers all maps but AcrosstheCape (768x768, ~40 s in Release), which runs in
 // movingai_large_test under the integration label.
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@ using namespace botlab::planning;
 
 namespace {
 
-const std::string kDir = std::string(BOTLAB_SHARED_DIR) + "/data/movingai";
+const std::string kDir = std::string(BOTLAB_DATA_DIR) + "/movingai";
 
 struct Scenario {
   std::string map, scen;

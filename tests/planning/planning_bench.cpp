@@ -12,11 +12,11 @@ using namespace botlab;
 using namespace botlab::planning;
 
 namespace {
-const std::string kShared = BOTLAB_SHARED_DIR;
+const std::string kData = BOTLAB_DATA_DIR;
 
 void BM_BotlabCases(benchmark::State& state, const std::string& name) {
-  const OccupancyGrid map = load_map_file(kShared + "/data/botlab_astar/" + name + ".map");
-  const auto cases = load_astar_cases(kShared + "/data/botlab_astar/" + name + "_poses.txt");
+  const OccupancyGrid map = load_map_file(kData + "/botlab_astar/" + name + ".map");
+  const auto cases = load_astar_cases(kData + "/botlab_astar/" + name + "_poses.txt");
   AStarPlanner planner;
   planner.set_map(map);
   int64_t expansions = 0, queries = 0;
@@ -34,7 +34,7 @@ void BM_BotlabCases(benchmark::State& state, const std::string& name) {
 }
 
 void BM_DistanceGrid(benchmark::State& state, const std::string& name) {
-  const OccupancyGrid map = load_map_file(kShared + "/data/botlab_astar/" + name + ".map");
+  const OccupancyGrid map = load_map_file(kData + "/botlab_astar/" + name + ".map");
   ObstacleDistanceGrid grid;
   for (auto _ : state) {
     grid.build(map, true);
@@ -45,8 +45,8 @@ void BM_DistanceGrid(benchmark::State& state, const std::string& name) {
 }
 
 void BM_MovingAi(benchmark::State& state, const std::string& map_name, const std::string& scen_name) {
-  const MovingAiMap map = load_movingai_map(kShared + "/data/movingai/" + map_name);
-  auto problems = load_movingai_scenario(kShared + "/data/movingai/" + scen_name);
+  const MovingAiMap map = load_movingai_map(kData + "/movingai/" + map_name);
+  auto problems = load_movingai_scenario(kData + "/movingai/" + scen_name);
   if (state.range(0) > 0 && static_cast<size_t>(state.range(0)) < problems.size()) {
     // The hardest problems are last; keep an even spread of the buckets.
     std::vector<MovingAiProblem> picked;

@@ -37,7 +37,7 @@ std::string temp_path(const std::string& name) {
 }  // namespace
 
 TEST(Offline, SameSeedSameMessagesOtherSeedOtherMessages) {
-  Scenario s = make_scenario("drive_square", BOTLAB_SHARED_DIR);
+  Scenario s = make_scenario("drive_square", BOTLAB_DATA_DIR);
   s.run.duration_s = 4.0;
   const auto a = record(s);
   const auto b = record(s);
@@ -56,7 +56,7 @@ TEST(Offline, CommittedLogsRegenerateIdentically) {
     const std::string committed = std::string(BOTLAB_REPO_DIR) + "/logs/" + name + ".log";
     ASSERT_TRUE(std::filesystem::exists(committed)) << committed;
     const std::string fresh = temp_path(name + ".log");
-    write_scenario_log(make_scenario(name, BOTLAB_SHARED_DIR), fresh);
+    write_scenario_log(make_scenario(name, BOTLAB_DATA_DIR), fresh);
     bool truncated = true;
     const auto want = read_log(committed, &truncated);
     EXPECT_FALSE(truncated);
@@ -102,7 +102,7 @@ TEST(Offline, LogChannelsAndRates) {
 }
 
 TEST(Offline, DriveSquareFourLoopsFigures2And3) {
-  const Scenario s = make_scenario("drive_square", BOTLAB_SHARED_DIR);
+  const Scenario s = make_scenario("drive_square", BOTLAB_DATA_DIR);
   const std::string log = temp_path("square.lcm");
   const OfflineResult r = write_scenario_log(s, log);
   EXPECT_TRUE(r.path_done);

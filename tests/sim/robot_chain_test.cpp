@@ -54,7 +54,7 @@ TEST(RobotChain, SimBridgeControllerDriveSquare) {
     while (!stop) bus.handle_timeout(20);
   });
 
-  const std::string world = std::string(BOTLAB_SHARED_DIR) + "/data/botlab_maps/drive_square_10mx10m_5cm.map";
+  const std::string world = std::string(BOTLAB_DATA_DIR) + "/botlab_maps/drive_square_10mx10m_5cm.map";
   ChildProcess sim({bin + "/mbot_sim", "--lcm-url", url, "--pty-link", link, "--sim.world", world, "--duration", "60"},
                    (dir / "sim.out").string());
   ASSERT_TRUE(wait_for([&] { return std::filesystem::exists(link); }, 10.0));

@@ -10,7 +10,7 @@ using namespace botlab;
 using namespace botlab::sim;
 
 static void BM_OfflineScenario(benchmark::State& state, const char* name) {
-  Scenario s = make_scenario(name, BOTLAB_SHARED_DIR);
+  Scenario s = make_scenario(name, BOTLAB_DATA_DIR);
   s.run.duration_s = 10.0;
   double sim_seconds = 0.0, wall = 0.0;
   for (auto _ : state) {

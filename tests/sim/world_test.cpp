@@ -106,7 +106,7 @@ TEST(World, GridWorldCastsToCellBoundaries) {
 
 TEST(World, SharedArenasAreWorlds) {
   for (const char* name : {"convex_10mx10m_5cm", "drive_square_10mx10m_5cm", "obstacle_slam_10mx10m_5cm"}) {
-    const World w = load_world(std::string(BOTLAB_SHARED_DIR) + "/data/botlab_maps/" + name + ".map");
+    const World w = load_world(std::string(BOTLAB_DATA_DIR) + "/botlab_maps/" + name + ".map");
     ASSERT_TRUE(w.is_grid());
     // From the arena centre every direction meets a wall within a few metres.
     for (int k = 0; k < 36; ++k) {

@@ -21,7 +21,7 @@ namespace botlab::slam::testing {
 
 inline const std::string kBin = BOTLAB_BIN_DIR;
 inline const std::string kRepo = BOTLAB_REPO_DIR;
-inline const std::string kShared = BOTLAB_SHARED_DIR;
+inline const std::string kData = BOTLAB_DATA_DIR;
 
 struct RunResult {
   int status = -1;

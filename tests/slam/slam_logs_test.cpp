@@ -97,8 +97,8 @@ TEST(Replay, IsDeterministic) {
 
 TEST(RealData, IntelFullSlamRelationError) {
   const std::string lcm = temp_dir("intel.lcm");
-  const std::string d = kShared + "/data/carmen/";
-  ASSERT_EQ(run(kBin + "/carmen2lcm " + d + "intel_gfs_rawodom_910.json " + lcm + " --truth " + d + "intel_corrected_log_910.json").status, 0);
+  const std::string d = kData + "/carmen/";
+  ASSERT_EQ(run(kBin + "/carmen2lcm " + d + "intel_gfs_rawodom_910.json.gz " + lcm + " --truth " + d + "intel_corrected_log_910.json.gz").status, 0);
   const auto j = replay_and_eval("intel", lcm, "--num-particles 500 --config " + kRepo + "/src/slam/config/carmen.yaml",
                                  "--log " + lcm + " --relations " + d + "intel.relations --map " + temp_dir("intel") + "/map.map");
   EXPECT_EQ(j["relation_error"]["used"].get<int>(), 90);
@@ -109,8 +109,8 @@ TEST(RealData, IntelFullSlamRelationError) {
 
 TEST(RealData, MitCsailFullSlam) {
   const std::string lcm = temp_dir("csail.lcm");
-  const std::string d = kShared + "/data/carmen/";
-  ASSERT_EQ(run(kBin + "/carmen2lcm " + d + "mit-csail.clf " + lcm + " --truth " + d + "csail.corrected.log").status, 0);
+  const std::string d = kData + "/carmen/";
+  ASSERT_EQ(run(kBin + "/carmen2lcm " + d + "mit-csail.clf.gz " + lcm + " --truth " + d + "csail.corrected.log.gz").status, 0);
   const auto j = replay_and_eval("csail", lcm, "--num-particles 500 --config " + kRepo + "/src/slam/config/carmen_csail.yaml",
                                  "--log " + lcm + " --map " + temp_dir("csail") + "/map.map");
   EXPECT_LT(j["pose_error"]["translation_m"]["rms"].get<double>(), 1.5);

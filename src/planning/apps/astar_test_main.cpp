@@ -1,4 +1,4 @@
-// astar_test: the six UMich botlab A* tests (shared/data/botlab_astar/) with the real pass rules,
+// astar_test: the six UMich botlab A* tests (data/botlab_astar/) with the real pass rules,
 // a pass/fail line per case and the timing statistics of the report's Fig. 8. Exits 1 if any case
 // fails, 2 on unreadable input.
 #include <CLI/CLI.hpp>
@@ -40,7 +40,7 @@ void print_block(const char* title, const std::vector<std::pair<std::string, Tim
 
 int main(int argc, char** argv) {
   CLI::App app{"Runs the botlab A* test cases and prints Fig. 8's timing statistics"};
-  std::string data_dir = std::string(BOTLAB_DEFAULT_SHARED_DIR) + "/data/botlab_astar";
+  std::string data_dir = std::string(BOTLAB_DEFAULT_DATA_DIR) + "/botlab_astar";
   double robot_radius = 0.1;
   int repeats = 5;
   std::vector<std::string> only;

@@ -7,7 +7,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)"
 BIN="$ROOT/build/bin"
 OUT="${1:-$ROOT/out/slam_eval}"
 LOGS="$ROOT/logs"
-CARMEN="$ROOT/../shared/data/carmen"
+CARMEN="$ROOT/data/carmen"
 CFG="$ROOT/src/slam/config"
 mkdir -p "$OUT"
 replay() { local name=$1 log=$2; shift 2; "$BIN/mbot_slam" --replay "$log" --quiet --output-dir "$OUT/$name" "$@"; }
@@ -46,9 +46,9 @@ PY
 done
 echo "relocalization: $good/20 within 5 cm, 3 deg and 10 s of log time"
 
-"$BIN/carmen2lcm" "$CARMEN/intel_gfs_rawodom_910.json" "$OUT/intel.lcm" --truth "$CARMEN/intel_corrected_log_910.json"
+"$BIN/carmen2lcm" "$CARMEN/intel_gfs_rawodom_910.json.gz" "$OUT/intel.lcm" --truth "$CARMEN/intel_corrected_log_910.json.gz"
 replay intel "$OUT/intel.lcm" --num-particles 500 --config "$CFG/carmen.yaml"
 evaluate intel --log "$OUT/intel.lcm" --relations "$CARMEN/intel.relations" --map "$OUT/intel/map.map"
-"$BIN/carmen2lcm" "$CARMEN/mit-csail.clf" "$OUT/csail.lcm" --truth "$CARMEN/csail.corrected.log"
+"$BIN/carmen2lcm" "$CARMEN/mit-csail.clf.gz" "$OUT/csail.lcm" --truth "$CARMEN/csail.corrected.log.gz"
 replay csail "$OUT/csail.lcm" --num-particles 500 --config "$CFG/carmen_csail.yaml"
 evaluate csail --log "$OUT/csail.lcm" --map "$OUT/csail/map.map"

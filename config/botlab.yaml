@@ -3,7 +3,7 @@
 # --<key>, dotted for nested sections (e.g. --action.k1 0.03). Print the effective values of any
 # program with --dump-config. Unknown keys and wrong types are errors that name the key.
 
-# Firmware (issue 3): the Pico's control logic (control), the emulated motors/encoders/IMU (plant),
+# Firmware: the Pico's control logic (control), the emulated motors/encoders/IMU (plant),
 # mbot_firmware_emu (emulator), mbot_lcm_serial (bridge), mbot_calibrate (calibration).
 firmware:
   control:

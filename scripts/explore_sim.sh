@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The closed loop of issue 6: the whole stack as separate processes explores a seeded maze world
+# The closed loop: the whole stack as separate processes explores a seeded maze world
 # until EXPLORATION_STATUS COMPLETED (or FAILED, or the deadline), then the run is evaluated.
 #
 #   mbot_sim (emulated Pico on a pty, LIDAR, TRUE_POSE) <-pty-> mbot_lcm_serial (the real bridge)

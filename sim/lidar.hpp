@@ -4,7 +4,7 @@
 // its own time (so a moving robot skews the scan as a real one does), gets range noise,
 // quantisation and random drop-outs, and reads 0 for no return or outside [min_range, max_range].
 // A scan is one revolution; the driver keeps every keep_every-th sample (all with full_rays).
-// Published like the driver (REFERENCE.md §4): thetas counter-clockwise, ascending in [0, 2π) in
+// Published like the driver (docs/protocol.md §4): thetas counter-clockwise, ascending in [0, 2π) in
 // the lidar frame; times[i] the sample's own time, utime the time of the revolution's last sample.
 // The simulated head turns counter-clockwise so that ascending thetas have ascending, exact times
 // (the real A1 turns clockwise and its driver stamps times in array order).

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- MBot Classic (UMich ROB 550), geometry from REFERENCE.md §4.
+<!-- MBot Classic (UMich ROB 550), geometry from docs/protocol.md §4.
      Wheel radius 0.04185 m; wheel centres 0.07786 m either side of the robot centre (track 0.15572 m);
      footprint diameter 0.205 m; RPLidar A1 on top, at the rotation centre, facing forward.
      Wheels are mirror-mounted: both joints turn about +y in their own frame, so driving forward turns

@@ -8,7 +8,7 @@
 // and is what the emulator and an in-process simulator use). After each step(), telemetry() holds
 // the messages the Pico sends for that tick, stamped with host time.
 //
-// Behaviour (REFERENCE.md §3, issue 3):
+// Behaviour (docs/protocol.md §3):
 //  - nothing is streamed (telemetry().valid == false) and nothing moves before the first timesync;
 //    each timesync sets the boot-clock -> host-time offset;
 //  - more than timesync_timeout_s (+ timesync_grace_s, 15 ms, for the host's jitter) without a
@@ -61,7 +61,7 @@ struct HardwareOutputs {
 
 enum class DriveMode : uint8_t { kStopped = 0, kBodyVelocity, kWheelVelocity, kPwm };
 
-/// The messages of one tick, as the Pico sends them (REFERENCE.md §3 topic table).
+/// The messages of one tick, as the Pico sends them (docs/protocol.md §3 topic table).
 struct Telemetry {
   bool valid = false;  // false before the first timesync: nothing may be sent
   mbot_lcm_msgs::mbot_encoders_t encoders;   // 221

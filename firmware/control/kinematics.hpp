@@ -1,5 +1,5 @@
 #pragma once
-// Kinematics of the mirror-mounted MBot Classic (REFERENCE.md §4; report eqs. 2-3 and 7-8).
+// Kinematics of the mirror-mounted MBot Classic (docs/protocol.md §4; report eqs. 2-3 and 7-8).
 //
 // Wheel speeds here are in the MOTOR frame, as the firmware and MBOT_MOTOR_VEL carry them: the
 // wheels are mirror-mounted, so driving forward turns the left motor positive and the right

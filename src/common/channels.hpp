@@ -1,5 +1,5 @@
 #pragma once
-// LCM channel names of the MBot stack (REFERENCE.md §2). Use these, never string literals.
+// LCM channel names of the MBot stack (docs/protocol.md §2). Use these, never string literals.
 
 namespace botlab::channels {
 

@@ -9,6 +9,6 @@ botlab_executable(motion_planning_server SOURCES apps/motion_planning_server_mai
 botlab_executable(exploration SOURCES apps/exploration_main.cpp DEPS botlab_planning)
 target_compile_definitions(astar_test PRIVATE BOTLAB_DEFAULT_DATA_DIR="${BOTLAB_DATA_DIR}")
 
-# Closed loop (issue 6): evaluation of a whole exploration run from its LCM log.
+# Closed loop: evaluation of a whole exploration run from its LCM log.
 botlab_library(botlab_closed_loop_eval SOURCES closed_loop_eval.cpp PUBLIC_DEPS botlab_common)
 botlab_executable(explore_eval SOURCES apps/explore_eval_main.cpp DEPS botlab_closed_loop_eval botlab_viz nlohmann_json::nlohmann_json)

@@ -1,5 +1,5 @@
 #pragma once
-// The UMich botlab A* test cases (data/botlab_astar/, REFERENCE.md §5) and their pass
+// The UMich botlab A* test cases (data/botlab_astar/, docs/protocol.md §5) and their pass
 // rules: a case passes when a path is found that ends in the goal cell with every pose (and every
 // point along the segments between poses) clear of cells with log-odds > 0 within the robot radius
 // and should_exist is 1, or when no path is found and should_exist is 0.

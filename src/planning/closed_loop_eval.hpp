@@ -1,5 +1,5 @@
 #pragma once
-// Evaluation of a closed-loop exploration run (issue 6, "Closed loop") without I/O: how much of
+// Evaluation of a closed-loop exploration run without I/O: how much of
 // the world's reachable free space the final SLAM map has explored, where the robot ended up
 // relative to home (ground truth), and how long it took, all from the run's LCM events.
 //

@@ -10,7 +10,7 @@ namespace botlab::slam {
 struct MappingParams {
   double width_m = 20.0;           // grid extent, m
   double height_m = 20.0;
-  double meters_per_cell = 0.025;  // REFERENCE §5 default
+  double meters_per_cell = 0.025;  // docs/protocol.md §5 default
   double origin_x = -10.0;         // world position of cell (0, 0)'s corner
   double origin_y = -10.0;
   int hit_odds = 3;                // log-odds added to a ray's end cell

@@ -1,5 +1,5 @@
 // Wire compatibility: every generated mbot_lcm_msgs type has the fingerprint of the real MBot
-// stack (REFERENCE.md §1), and survives an encode/decode round trip with every field set.
+// stack (docs/protocol.md §1), and survives an encode/decode round trip with every field set.
 #include <gtest/gtest.h>
 
 #include <mbot_lcm_msgs/timestamp_t.hpp>

@@ -1,4 +1,4 @@
-// The closed loop of issue 6 end to end: scripts/explore_sim.sh runs the whole stack as separate
+// The closed loop end to end: scripts/explore_sim.sh runs the whole stack as separate
 // processes (mbot_sim with the emulated Pico on a pty, mbot_lcm_serial, mbot_slam,
 // exploration, mbot_motion_controller, lcm-logger) on a small seeded maze until
 // EXPLORATION_STATUS COMPLETED, and explore_eval scores the recorded log. Checked: the run

@@ -1,6 +1,6 @@
-// explore_eval: the figures of a closed-loop exploration run from its LCM log (issue 6, "Closed
-// loop"): explored share of the world's reachable free space (final SLAM_MAP against the ground
-// truth .map, flooded from the start), final distance to home (TRUE_POSE), time taken; writes
+// explore_eval: the figures of a closed-loop exploration run from its LCM log: explored share of
+// the world's reachable free space (final SLAM_MAP against the ground truth .map, flooded from the
+// start), final distance to home (TRUE_POSE), time taken; writes
 // report.json and map.png (final map, driven path) to --out. Exit 0 when the run COMPLETED and
 // met the targets, 1 when it did not, 2 on unusable input.
 #include <algorithm>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Every SLAM figure of issue 5, from the shipped logs and the CARMEN data, into OUT_DIR
+# Every SLAM evaluation figure, from the shipped logs and the CARMEN data, into OUT_DIR
 # (default out/slam_eval). Needs a built build/. Prints each figure; eval.json and the pictures
 # of each run are in OUT_DIR/<run>/.
 set -euo pipefail

@@ -11,6 +11,7 @@
 #include "common/conversions.hpp"
 #include "common/grid_image.hpp"
 #include "common/lcm_log.hpp"
+#include "common/segment.hpp"
 
 namespace botlab::sim {
 
@@ -21,13 +22,7 @@ constexpr double kCornerMargin = 0.3;
 double point_polyline_distance(const Point2& p, const std::vector<Point2>& line) {
   double best = INFINITY;
   for (size_t i = 0; i + 1 < line.size(); ++i) {
-    const Point2& a = line[i];
-    const Point2& b = line[i + 1];
-    const double dx = b.x - a.x, dy = b.y - a.y;
-    const double len2 = dx * dx + dy * dy;
-    double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
-    t = std::clamp(t, 0.0, 1.0);
-    best = std::min(best, std::hypot(a.x + t * dx - p.x, a.y + t * dy - p.y));
+    best = std::min(best, point_segment_distance(p, line[i], line[i + 1]));
   }
   if (line.size() == 1) best = std::hypot(line[0].x - p.x, line[0].y - p.y);
   return best;

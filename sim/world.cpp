@@ -10,19 +10,11 @@
 #include "common/grid_image.hpp"
 #include "common/map_file.hpp"
 #include "common/raycast.hpp"
+#include "common/segment.hpp"
 
 namespace botlab::sim {
 
 namespace {
-
-double point_segment_distance(double px, double py, const Segment& s) {
-  const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0.0 ? ((px - s.a.x) * dx + (py - s.a.y) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  const double cx = s.a.x + t * dx - px, cy = s.a.y + t * dy - py;
-  return std::sqrt(cx * cx + cy * cy);
-}
 
 // Distance along the ray (origin o, unit direction d) to segment s, or +inf if it misses.
 double ray_segment(double ox, double oy, double dx, double dy, const Segment& s) {
@@ -90,7 +82,7 @@ double World::clearance(double x, double y, double cap) const {
   double best = cap;
   if (!is_grid_) {
     for (const Segment& s : segments_) {
-      best = std::min(best, point_segment_distance(x, y, s));
+      best = std::min(best, point_segment_distance({x, y}, s.a, s.b));
     }
     return best;
   }

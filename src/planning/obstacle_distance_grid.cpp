@@ -1,53 +1,12 @@
 #include "planning/obstacle_distance_grid.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
+#include "common/distance_transform.hpp"
+
 namespace botlab::planning {
-
-namespace detail {
-
-void squared_distance_transform_1d(const double* f, int n, double* d, int* v, double* z) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  // Lower envelope of the parabolas rooted at the finite samples.
-  int k = -1;
-  for (int q = 0; q < n; ++q) {
-    if (!std::isfinite(f[q])) {
-      continue;
-    }
-    const double fq = f[q] + static_cast<double>(q) * q;
-    double s = -kInf;
-    while (k >= 0) {
-      const int p = v[k];
-      s = (fq - (f[p] + static_cast<double>(p) * p)) / (2.0 * (q - p));
-      if (s > z[k]) {
-        break;
-      }
-      --k;
-    }
-    ++k;
-    v[k] = q;
-    z[k] = k == 0 ? -kInf : s;
-    z[k + 1] = kInf;
-  }
-  if (k < 0) {
-    for (int q = 0; q < n; ++q) {
-      d[q] = kInf;
-    }
-    return;
-  }
-  int j = 0;
-  for (int q = 0; q < n; ++q) {
-    while (z[j + 1] < q) {
-      ++j;
-    }
-    const double dq = q - v[j];
-    d[q] = dq * dq + f[v[j]];
-  }
-}
-
-}  // namespace detail
 
 void ObstacleDistanceGrid::build(const OccupancyGrid& grid, bool unknown_is_obstacle) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -83,14 +42,14 @@ void ObstacleDistanceGrid::build(const OccupancyGrid& grid, bool unknown_is_obst
     for (int y = 0; y < ph; ++y) {
       f_[static_cast<size_t>(y)] = sq_[static_cast<size_t>(y) * static_cast<size_t>(pw) + static_cast<size_t>(x)];
     }
-    detail::squared_distance_transform_1d(f_.data(), ph, d_.data(), v_.data(), z_.data());
+    squared_distance_transform_1d(f_.data(), ph, d_.data(), v_.data(), z_.data());
     for (int y = 0; y < ph; ++y) {
       sq_[static_cast<size_t>(y) * static_cast<size_t>(pw) + static_cast<size_t>(x)] = d_[static_cast<size_t>(y)];
     }
   }
   for (int y = pad; y < ph - pad; ++y) {
     double* row = &sq_[static_cast<size_t>(y) * static_cast<size_t>(pw)];
-    detail::squared_distance_transform_1d(row, pw, d_.data(), v_.data(), z_.data());
+    squared_distance_transform_1d(row, pw, d_.data(), v_.data(), z_.data());
     for (int x = pad; x < pw - pad; ++x) {
       const double sq = d_[static_cast<size_t>(x)];
       dist_m_[index(x - pad, y - pad)] =

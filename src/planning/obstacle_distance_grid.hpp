@@ -1,9 +1,9 @@
 #pragma once
 // Distance in metres from every cell of an occupancy grid to the nearest obstacle cell, exact
-// Euclidean between cell centres (Felzenszwalb & Huttenlocher's linear-time squared distance
-// transform, one pass per axis). Obstacles are cells with log-odds > 0 and, when
-// unknown_is_obstacle is set, unknown cells (0); the area outside the grid is then unknown too and
-// counts as an obstacle (a cell on the border is one cell from it).
+// Euclidean between cell centres (the 1-D transform of common/distance_transform.hpp, one pass per
+// axis). Obstacles are cells with log-odds > 0 and, when unknown_is_obstacle is set, unknown cells
+// (0); the area outside the grid is then unknown too and counts as an obstacle (a cell on the
+// border is one cell from it).
 #include <cstdint>
 #include <vector>
 
@@ -45,11 +45,5 @@ class ObstacleDistanceGrid {
   std::vector<double> sq_, f_, d_, z_;
   std::vector<int> v_;
 };
-
-namespace detail {
-/// The 1D squared distance transform of f (n samples, +inf = no site): d[q] = min_p (q-p)^2 + f[p].
-/// v (n ints) and z (n+1 doubles) are scratch. Exposed for tests.
-void squared_distance_transform_1d(const double* f, int n, double* d, int* v, double* z);
-}  // namespace detail
 
 }  // namespace botlab::planning

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "common/distance_transform.hpp"
+
 namespace botlab::slam {
 
 int32_t nearest_obstacle_bfs(const OccupancyGrid& grid, Cell cell, int threshold, int radius) {
@@ -51,63 +53,26 @@ void ObstacleDistanceField::update(const OccupancyGrid& grid, const CellBox& box
                  std::min(width_ - 1, box.x1 + radius_), std::min(height_ - 1, box.y1 + radius_));
 }
 
-// Exact squared Euclidean distance transform (Felzenszwalb & Huttenlocher) over the window that
+// Exact squared Euclidean distance transform (common/distance_transform.hpp) over the window that
 // holds every obstacle within `radius_` of the target region [x0..x1] x [y0..y1]; only the
 // target region is written.
 void ObstacleDistanceField::compute_region(const OccupancyGrid& grid, int x0, int y0, int x1, int y1) {
   const int wx0 = std::max(0, x0 - radius_), wy0 = std::max(0, y0 - radius_);
   const int wx1 = std::min(width_ - 1, x1 + radius_), wy1 = std::min(height_ - 1, y1 + radius_);
   const int ww = wx1 - wx0 + 1, wh = wy1 - wy0 + 1;
-  constexpr double kInf = 1e20;
+  constexpr double kInf = std::numeric_limits<double>::infinity();  // no obstacle
   tmp_.assign(static_cast<size_t>(ww) * static_cast<size_t>(wh), kInf);
   const size_t n = static_cast<size_t>(std::max(ww, wh));
   f_.resize(n);
   d_.resize(n);
   z_.resize(n + 1);
   v_.resize(n);
-  auto transform_1d = [&](int len) {
-    // Lower envelope of the parabolas rooted at the obstacle positions only.
-    auto isect = [&](int p, int q) {
-      return ((f_[static_cast<size_t>(q)] + double(q) * q) - (f_[static_cast<size_t>(p)] + double(p) * p)) /
-             (2.0 * (q - p));
-    };
-    int k = -1;
-    for (int q = 0; q < len; ++q) {
-      if (f_[static_cast<size_t>(q)] >= kInf) continue;
-      if (k < 0) {
-        k = 0;
-        v_[0] = q;
-        z_[0] = -kInf;
-        z_[1] = kInf;
-        continue;
-      }
-      double s = isect(v_[static_cast<size_t>(k)], q);
-      while (s <= z_[static_cast<size_t>(k)]) {  // z_[0] = -inf stops this at k = 0
-        --k;
-        s = isect(v_[static_cast<size_t>(k)], q);
-      }
-      ++k;
-      v_[static_cast<size_t>(k)] = q;
-      z_[static_cast<size_t>(k)] = s;
-      z_[static_cast<size_t>(k) + 1] = kInf;
-    }
-    if (k < 0) {
-      std::fill(d_.begin(), d_.begin() + len, kInf);
-      return;
-    }
-    k = 0;
-    for (int q = 0; q < len; ++q) {
-      while (z_[static_cast<size_t>(k) + 1] < q) ++k;
-      const int vk = v_[static_cast<size_t>(k)];
-      d_[static_cast<size_t>(q)] = double(q - vk) * (q - vk) + f_[static_cast<size_t>(vk)];
-    }
-  };
   // Columns.
   for (int x = 0; x < ww; ++x) {
     for (int y = 0; y < wh; ++y) {
       f_[static_cast<size_t>(y)] = grid(wx0 + x, wy0 + y) > threshold_ ? 0.0 : kInf;
     }
-    transform_1d(wh);
+    squared_distance_transform_1d(f_.data(), wh, d_.data(), v_.data(), z_.data());
     for (int y = 0; y < wh; ++y) tmp_[static_cast<size_t>(y) * static_cast<size_t>(ww) + static_cast<size_t>(x)] = d_[static_cast<size_t>(y)];
   }
   // Rows, writing the target region.
@@ -115,7 +80,7 @@ void ObstacleDistanceField::compute_region(const OccupancyGrid& grid, int x0, in
   for (int y = y0; y <= y1; ++y) {
     const size_t row = static_cast<size_t>(y - wy0) * static_cast<size_t>(ww);
     for (int x = 0; x < ww; ++x) f_[static_cast<size_t>(x)] = tmp_[row + static_cast<size_t>(x)];
-    transform_1d(ww);
+    squared_distance_transform_1d(f_.data(), ww, d_.data(), v_.data(), z_.data());
     uint16_t* out = d2_.data() + static_cast<size_t>(y) * static_cast<size_t>(width_);
     for (int x = x0; x <= x1; ++x) {
       const double v = d_[static_cast<size_t>(x - wx0)];

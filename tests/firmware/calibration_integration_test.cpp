@@ -10,7 +10,7 @@
 
 #include "firmware/host/calibration_file.hpp"
 #include "firmware/plant/plant.hpp"
-#include "process_helper.hpp"
+#include "support/process_helpers.hpp"
 
 using namespace botlab;
 using botlab::testing::ChildProcess;

@@ -21,7 +21,7 @@
 #include "common/lcm_bus.hpp"
 #include "common/time.hpp"
 #include "firmware/plant/rng.hpp"
-#include "process_helper.hpp"
+#include "support/process_helpers.hpp"
 
 using namespace botlab;
 using botlab::testing::ChildProcess;

@@ -1,6 +1,6 @@
 botlab_add_test(planning_test
   SOURCES distance_grid_test.cpp astar_test.cpp frontiers_test.cpp exploration_test.cpp
-  DEPS botlab_planning botlab_viz
+  DEPS botlab_planning botlab_viz botlab_sim_world
   LABEL unit)
 botlab_add_test(movingai_test SOURCES movingai_test.cpp DEPS botlab_planning LABEL unit)
 botlab_add_test(movingai_large_test SOURCES movingai_test.cpp DEPS botlab_planning LABEL integration TIMEOUT 600)

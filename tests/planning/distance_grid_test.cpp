@@ -4,6 +4,7 @@
 #include <limits>
 #include <random>
 
+#include "common/distance_transform.hpp"
 #include "planning/obstacle_distance_grid.hpp"
 #include "test_grids.hpp"
 
@@ -81,13 +82,13 @@ TEST(ObstacleDistanceGrid, OneDimensionalTransform) {
   double d[6];
   int v[6];
   double z[7];
-  detail::squared_distance_transform_1d(f, 6, d, v, z);
+  botlab::squared_distance_transform_1d(f, 6, d, v, z);
   const double expected[6] = {1, 0, 1, 4, 5, 4};
   for (int i = 0; i < 6; ++i) {
     EXPECT_EQ(d[i], expected[i]) << i;
   }
   const double none[3] = {inf, inf, inf};
-  detail::squared_distance_transform_1d(none, 3, d, v, z);
+  botlab::squared_distance_transform_1d(none, 3, d, v, z);
   EXPECT_TRUE(std::isinf(d[0]) && std::isinf(d[2]));
 }
 

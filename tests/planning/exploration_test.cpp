@@ -4,13 +4,13 @@
 #include <deque>
 
 #include <filesystem>
-#include <random>
 
 #include "common/grid_image.hpp"
 #include "common/raycast.hpp"
 #include "common/time.hpp"
 #include "planning/exploration.hpp"
 #include "planning/obstacle_distance_grid.hpp"
+#include "sim/maze.hpp"
 #include "test_grids.hpp"
 
 using namespace botlab;
@@ -194,39 +194,17 @@ TEST(ExplorationStateMachine, ResendsUntilConfirmedAndReplansWhenTheMapBlocksThe
 
 namespace {
 
-// A seeded perfect maze (depth-first carving) of nx x ny cells, 0.8 m corridors, 0.1 m walls.
+// A seeded perfect maze of nx x ny tiles of 0.8 m (sim::Maze without extra openings or posts),
+// rasterised at 0.05 m: walls +127, free -127. Tile (0, 0) is centred on the origin.
 OccupancyGrid make_maze(unsigned seed, int nx, int ny) {
-  const int cell = 16, wall = 2;
-  OccupancyGrid w(nx * cell + wall, ny * cell + wall, 0.05, 0.0, 0.0, 100);
-  std::mt19937 rng(seed);
-  std::vector<uint8_t> visited(static_cast<size_t>(nx * ny), 0);
-  const auto carve = [&](int x0, int y0, int x1, int y1) {
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) w(x, y) = -100;
-  };
-  std::vector<std::pair<int, int>> stack{{0, 0}};
-  visited[0] = 1;
-  carve(wall, wall, cell, cell);
-  while (!stack.empty()) {
-    auto [cx, cy] = stack.back();
-    std::vector<std::pair<int, int>> next;
-    const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-    for (const auto& o : d) {
-      const int x = cx + o[0], y = cy + o[1];
-      if (x >= 0 && y >= 0 && x < nx && y < ny && !visited[static_cast<size_t>(y * nx + x)]) next.push_back({x, y});
-    }
-    if (next.empty()) {
-      stack.pop_back();
-      continue;
-    }
-    const auto [x, y] = next[rng() % next.size()];
-    visited[static_cast<size_t>(y * nx + x)] = 1;
-    carve(x * cell + wall, y * cell + wall, (x + 1) * cell, (y + 1) * cell);
-    carve(std::min(cx, x) * cell + wall, std::min(cy, y) * cell + wall, std::max(cx, x) * cell + cell,
-          std::max(cy, y) * cell + cell);  // the opening between the two cells
-    stack.push_back({x, y});
-  }
-  return w;
+  sim::MazeParams p;
+  p.columns = nx;
+  p.rows = ny;
+  p.tile_size = 0.8;
+  p.extra_openings = 0;
+  p.obstacles = 0;
+  p.seed = seed;
+  return sim::Maze::generate(p).world().ground_truth(0.05);
 }
 
 struct LoopResult {
@@ -259,7 +237,7 @@ TEST(ExplorationClosedLoop, KinematicRobotExploresTheWorldAndReturnsHome) {
 class ExplorationMaze : public ::testing::TestWithParam<unsigned> {};
 
 TEST_P(ExplorationMaze, KinematicRobotExploresASeededMazeAndReturnsHome) {
-  const LoopResult r = run_closed_loop(make_maze(GetParam(), 5, 4), {0.45, 0.45, 0.0},
+  const LoopResult r = run_closed_loop(make_maze(GetParam(), 5, 4), {0.0, 0.0, 0.0},
                                        "exploration_maze_" + std::to_string(GetParam()) + ".png");
   ASSERT_EQ(r.state, ExplorationState::kCompleted) << r.failure;
   EXPECT_LE(r.home_error, 0.05);

@@ -9,15 +9,10 @@
 #include <mbot_lcm_msgs/path2D_t.hpp>
 #include <mbot_lcm_msgs/planner_request_t.hpp>
 #include <mbot_lcm_msgs/pose2D_t.hpp>
-#include <signal.h>
-#include <spawn.h>
-#include <poll.h>
-#include <sys/wait.h>
 
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,8 +20,7 @@
 #include "common/lcm_bus.hpp"
 #include "common/map_file.hpp"
 #include "common/time.hpp"
-
-extern char** environ;
+#include "support/process_helpers.hpp"
 
 using namespace botlab;
 
@@ -34,44 +28,7 @@ namespace {
 
 std::string url_for(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
 
-class Process {
- public:
-  explicit Process(std::vector<std::string> args) {
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
-  }
-  ~Process() {
-    if (pid_ > 0 && !exited_) {
-      ::kill(pid_, SIGTERM);
-      int status = 0;
-      ::waitpid(pid_, &status, 0);
-    }
-  }
-  bool running() const { return pid_ > 0; }
-  /// Waits up to timeout for the process to exit; returns its exit code, or nullopt.
-  std::optional<int> wait_exit(std::chrono::milliseconds timeout) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
-      int status = 0;
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-        exited_ = true;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      }
-      ::poll(nullptr, 0, 20);
-    }
-    return std::nullopt;
-  }
-  bool alive() {
-    int status = 0;
-    return !exited_ && ::waitpid(pid_, &status, WNOHANG) == 0;
-  }
-
- private:
-  pid_t pid_ = -1;
-  bool exited_ = false;
-};
+using botlab::testing::ChildProcess;
 
 /// Handles LCM until `done()` or the deadline, calling `tick` every 100 ms (to re-publish).
 bool spin_until(LcmBus& bus, std::chrono::milliseconds timeout, const std::function<bool()>& done,
@@ -102,8 +59,8 @@ mbot_lcm_msgs::pose2D_t pose_msg(double x, double y) {
 
 TEST(MotionPlanningServer, AnswersPathRequestsOnTheLatestMapAndPose) {
   const std::string url = url_for(7721);
-  Process server({std::string(BOTLAB_BIN_DIR) + "/motion_planning_server", "--lcm-url", url});
-  ASSERT_TRUE(server.running());
+  ChildProcess server({std::string(BOTLAB_BIN_DIR) + "/motion_planning_server", "--lcm-url", url});
+  ASSERT_TRUE(server.started());
   LcmBus bus(url);
   std::vector<mbot_lcm_msgs::path2D_t> paths;
   bus.subscribe<mbot_lcm_msgs::path2D_t>(channels::kControllerPath,
@@ -145,14 +102,14 @@ TEST(MotionPlanningServer, AnswersPathRequestsOnTheLatestMapAndPose) {
   });
   ASSERT_TRUE(again);
   EXPECT_NEAR(paths.front().path.front().x, -1.5, 1e-5);
-  EXPECT_TRUE(server.alive());
+  EXPECT_TRUE(server.running());
 }
 
 TEST(ExplorationProcess, ResendsUntilConfirmedThenCompletesAtHome) {
   const std::string url = url_for(7722);
-  Process proc({std::string(BOTLAB_BIN_DIR) + "/exploration", "--lcm-url", url, "--scan_time_s", "0.2",
+  ChildProcess proc({std::string(BOTLAB_BIN_DIR) + "/exploration", "--lcm-url", url, "--scan_time_s", "0.2",
                 "--resend_period_s", "0.3"});
-  ASSERT_TRUE(proc.running());
+  ASSERT_TRUE(proc.started());
   LcmBus bus(url);
   std::vector<mbot_lcm_msgs::path2D_t> paths;
   std::vector<mbot_lcm_msgs::exploration_status_t> statuses;
@@ -216,9 +173,7 @@ TEST(ExplorationProcess, ResendsUntilConfirmedThenCompletesAtHome) {
   int copies_after_ack = 0;
   for (size_t i = 0; i < paths.size(); ++i) copies_after_ack += paths[i].utime == path.utime ? 1 : 0;
   EXPECT_GE(copies_after_ack, 2);
-  const auto code = proc.wait_exit(std::chrono::seconds(10));
-  ASSERT_TRUE(code.has_value());
-  EXPECT_EQ(*code, 0);
+  EXPECT_EQ(proc.wait_exit(10.0), 0);
   // Every state that finished reported STATUS_COMPLETE.
   for (int8_t s : {mbot_lcm_msgs::exploration_status_t::STATE_INITIALIZING,
                    mbot_lcm_msgs::exploration_status_t::STATE_EXPLORING_MAP,

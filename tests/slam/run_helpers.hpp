@@ -1,6 +1,6 @@
 #pragma once
-// Running botlab programs from integration tests: a command's exit status and output, a child
-// process that can be stopped, and JSON files written by the programs.
+// What the SLAM integration tests share: paths, and reading the files the programs write.
+// Processes and commands: support/process_helpers.hpp.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,24 +23,6 @@ inline const std::string kBin = BOTLAB_BIN_DIR;
 inline const std::string kRepo = BOTLAB_REPO_DIR;
 inline const std::string kData = BOTLAB_DATA_DIR;
 
-struct RunResult {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-/// Runs a shell command line, capturing its output.
-inline RunResult run(const std::string& command) {
-  RunResult r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
-  const int st = pclose(pipe);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
 inline nlohmann::json read_json(const std::string& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in, nullptr, false);
@@ -57,8 +39,10 @@ inline std::string temp_dir(const std::string& name) {
   return "/tmp/botlab_slam_test_" + std::to_string(getpid()) + "_" + name;
 }
 
-// Child processes and condition polling are shared by every area's integration tests.
+// Processes, commands and condition polling are shared by every area's integration tests.
 using Child = botlab::testing::ChildProcess;
+using botlab::testing::CommandResult;
+using botlab::testing::run_command;
 using botlab::testing::wait_for;
 
 }  // namespace botlab::slam::testing

@@ -14,9 +14,9 @@ const std::string kLogs = kRepo + "/logs/";
 nlohmann::json replay_and_eval(const std::string& name, const std::string& log, const std::string& slam_args,
                                const std::string& eval_args = "--align none") {
   const std::string out = temp_dir(name);
-  const RunResult r = run(kBin + "/mbot_slam --replay " + log + " --output-dir " + out + " --quiet " + slam_args);
+  const CommandResult r = run_command(kBin + "/mbot_slam --replay " + log + " --output-dir " + out + " --quiet " + slam_args);
   EXPECT_EQ(r.status, 0) << r.output;
-  const RunResult e = run(kBin + "/slam_eval --estimate " + out + "/trajectory.tum --output-dir " + out + " " + eval_args);
+  const CommandResult e = run_command(kBin + "/slam_eval --estimate " + out + "/trajectory.tum --output-dir " + out + " " + eval_args);
   EXPECT_EQ(e.status, 0) << e.output;
   std::cout << name << ":\n" << e.output;
   nlohmann::json j = read_json(out + "/eval.json");
@@ -67,7 +67,7 @@ TEST(DriveMaze, RelocalizationFrom20SeededStarts) {
   for (int k = 1; k <= 20; ++k) {
     const double skip = static_cast<int>(k * 73 % 300) / 10.0;  // start at different places of the circuit
     const std::string out = temp_dir("reloc" + std::to_string(k));
-    const RunResult r = run(kBin + "/mbot_slam --replay " + kLogs + "drive_maze.log --localization-only --map " + kLogs +
+    const CommandResult r = run_command(kBin + "/mbot_slam --replay " + kLogs + "drive_maze.log --localization-only --map " + kLogs +
                             "drive_maze.map --random-initial-pos --quiet --output-dir " + out + " --skip-seconds " +
                             std::to_string(skip) + " --filter.seed " + std::to_string(k));
     ASSERT_EQ(r.status, 0) << r.output;
@@ -85,7 +85,7 @@ TEST(DriveMaze, RelocalizationFrom20SeededStarts) {
 TEST(Replay, IsDeterministic) {
   const std::string a = temp_dir("det_a"), b = temp_dir("det_b");
   for (const auto& out : {a, b}) {
-    ASSERT_EQ(run(kBin + "/mbot_slam --replay " + kLogs + "drive_maze_full_rays.log --quiet --num-particles 300 --output-dir " + out).status, 0);
+    ASSERT_EQ(run_command(kBin + "/mbot_slam --replay " + kLogs + "drive_maze_full_rays.log --quiet --num-particles 300 --output-dir " + out).status, 0);
   }
   EXPECT_EQ(read_file(a + "/trajectory.tum"), read_file(b + "/trajectory.tum"));
   EXPECT_EQ(read_file(a + "/map.map"), read_file(b + "/map.map"));
@@ -98,7 +98,7 @@ TEST(Replay, IsDeterministic) {
 TEST(RealData, IntelFullSlamRelationError) {
   const std::string lcm = temp_dir("intel.lcm");
   const std::string d = kData + "/carmen/";
-  ASSERT_EQ(run(kBin + "/carmen2lcm " + d + "intel_gfs_rawodom_910.json.gz " + lcm + " --truth " + d + "intel_corrected_log_910.json.gz").status, 0);
+  ASSERT_EQ(run_command(kBin + "/carmen2lcm " + d + "intel_gfs_rawodom_910.json.gz " + lcm + " --truth " + d + "intel_corrected_log_910.json.gz").status, 0);
   const auto j = replay_and_eval("intel", lcm, "--num-particles 500 --config " + kRepo + "/src/slam/config/carmen.yaml",
                                  "--log " + lcm + " --relations " + d + "intel.relations --map " + temp_dir("intel") + "/map.map");
   EXPECT_EQ(j["relation_error"]["used"].get<int>(), 90);
@@ -110,7 +110,7 @@ TEST(RealData, IntelFullSlamRelationError) {
 TEST(RealData, MitCsailFullSlam) {
   const std::string lcm = temp_dir("csail.lcm");
   const std::string d = kData + "/carmen/";
-  ASSERT_EQ(run(kBin + "/carmen2lcm " + d + "mit-csail.clf.gz " + lcm + " --truth " + d + "csail.corrected.log.gz").status, 0);
+  ASSERT_EQ(run_command(kBin + "/carmen2lcm " + d + "mit-csail.clf.gz " + lcm + " --truth " + d + "csail.corrected.log.gz").status, 0);
   const auto j = replay_and_eval("csail", lcm, "--num-particles 500 --config " + kRepo + "/src/slam/config/carmen_csail.yaml",
                                  "--log " + lcm + " --map " + temp_dir("csail") + "/map.map");
   EXPECT_LT(j["pose_error"]["translation_m"]["rms"].get<double>(), 1.5);

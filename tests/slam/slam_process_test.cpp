@@ -78,17 +78,17 @@ std::string write_log(const std::string& name, bool odometry, bool lidar, bool d
 
 TEST(MbotSlamBadInput, LogWithoutOdometryOrLidarIsAClearError) {
   const auto no_odom = write_log("no_odom", false, true);
-  RunResult r = run(kBin + "/mbot_slam --replay " + no_odom + " --output-dir " + temp_dir("o1"));
+  CommandResult r = run_command(kBin + "/mbot_slam --replay " + no_odom + " --output-dir " + temp_dir("o1"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("no MBOT_ODOMETRY"), std::string::npos) << r.output;
   // Mapping-only does not need odometry: it uses TRUE_POSE.
-  r = run(kBin + "/mbot_slam --replay " + no_odom + " --mapping-only --quiet --output-dir " + temp_dir("o1m"));
+  r = run_command(kBin + "/mbot_slam --replay " + no_odom + " --mapping-only --quiet --output-dir " + temp_dir("o1m"));
   EXPECT_EQ(r.status, 0) << r.output;
   const auto no_lidar = write_log("no_lidar", true, false);
-  r = run(kBin + "/mbot_slam --replay " + no_lidar + " --output-dir " + temp_dir("o2"));
+  r = run_command(kBin + "/mbot_slam --replay " + no_lidar + " --output-dir " + temp_dir("o2"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("no LIDAR"), std::string::npos) << r.output;
-  r = run(kBin + "/mbot_slam --replay /nonexistent.lcm --output-dir " + temp_dir("o3"));
+  r = run_command(kBin + "/mbot_slam --replay /nonexistent.lcm --output-dir " + temp_dir("o3"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("/nonexistent.lcm"), std::string::npos) << r.output;
 }
@@ -96,7 +96,7 @@ TEST(MbotSlamBadInput, LogWithoutOdometryOrLidarIsAClearError) {
 TEST(MbotSlamBadInput, DamagedMessagesAreCountedAndSkipped) {
   const auto path = write_log("damaged", true, true, true);
   const std::string out = temp_dir("damaged_out");
-  const RunResult r = run(kBin + "/mbot_slam --replay " + path + " --quiet --num-particles 200 --output-dir " + out +
+  const CommandResult r = run_command(kBin + "/mbot_slam --replay " + path + " --quiet --num-particles 200 --output-dir " + out +
                           " --mapping.width_m 8 --mapping.height_m 8 --mapping.origin_x -4 --mapping.origin_y -4 --initial-pose -1.5,-1,0");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto rep = read_json(out + "/report.json");
@@ -111,7 +111,7 @@ TEST(MbotSlamBadInput, DamagedMessagesAreCountedAndSkipped) {
   // A log cut in the middle of a message is processed up to the cut and reported.
   const auto size = std::filesystem::file_size(path);
   std::filesystem::resize_file(path, size / 2 + 3);
-  const RunResult t = run(kBin + "/mbot_slam --replay " + path + " --quiet --output-dir " + out);
+  const CommandResult t = run_command(kBin + "/mbot_slam --replay " + path + " --quiet --output-dir " + out);
   ASSERT_EQ(t.status, 0) << t.output;
   EXPECT_TRUE(read_json(out + "/report.json")["dropped"]["log_truncated"].get<bool>());
 }
@@ -120,15 +120,15 @@ TEST(MbotSlamBadInput, CorruptMapAndAbsurdParameters) {
   const std::string bad_map = temp_dir("bad.map");
   { std::ofstream(bad_map) << "0 0 10 10 0.05\n1 2 3 banana\n"; }
   const auto log = write_log("for_map", true, true);
-  RunResult r = run(kBin + "/mbot_slam --replay " + log + " --localization-only --map " + bad_map + " --output-dir " + temp_dir("m"));
+  CommandResult r = run_command(kBin + "/mbot_slam --replay " + log + " --localization-only --map " + bad_map + " --output-dir " + temp_dir("m"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find(bad_map), std::string::npos) << r.output;
-  r = run(kBin + "/mbot_slam --replay " + log + " --localization-only --output-dir " + temp_dir("m"));
+  r = run_command(kBin + "/mbot_slam --replay " + log + " --localization-only --output-dir " + temp_dir("m"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--map"), std::string::npos) << r.output;
   for (const char* bad : {"--num-particles 0", "--num-particles -5", "--hit-odds 1000", "--mapping.meters_per_cell 0",
                                  "--sensor.sigma_hit -1", "--mapping.width_m 1e9", "--sensor.ray_stride 0", "--num-particles abc"}) {
-    r = run(kBin + "/mbot_slam --replay " + log + " " + std::string(bad) + " --output-dir " + temp_dir("m"));
+    r = run_command(kBin + "/mbot_slam --replay " + log + " " + std::string(bad) + " --output-dir " + temp_dir("m"));
     EXPECT_NE(r.status, 0) << bad;
     EXPECT_FALSE(r.output.empty()) << bad;
     EXPECT_EQ(r.output.find("terminate"), std::string::npos) << bad << ": " << r.output;

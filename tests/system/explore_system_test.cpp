@@ -19,6 +19,8 @@
 #include <thread>
 #include <vector>
 
+#include "support/process_helpers.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -32,32 +34,14 @@ fs::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-pid_t spawn(const std::vector<std::string>& args, const fs::path& output) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    if (FILE* f = std::freopen(output.c_str(), "w", stdout)) (void)f;
-    dup2(fileno(stdout), STDERR_FILENO);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
-}
+using botlab::testing::ChildProcess;
 
-/// Waits for `pid` up to `timeout_s`; its exit code, or -2 on timeout (then it is killed).
-int wait_exit(pid_t pid, double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < deadline) {
-    int st = 0;
-    if (waitpid(pid, &st, WNOHANG) == pid) return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  kill(pid, SIGTERM);  // the script stops its whole stack on SIGTERM
-  int st = 0;
-  waitpid(pid, &st, 0);
-  return -2;
+/// Waits for the script up to `timeout_s`; its exit code, or -2 on timeout (then it is stopped:
+/// the script stops its whole stack on SIGTERM).
+int finish(ChildProcess& script, double timeout_s) {
+  const int code = script.wait_exit(timeout_s);
+  if (code == -2) script.stop(60.0);
+  return code;
 }
 
 /// Processes whose command line mentions `needle` (the run's output directory is on every
@@ -99,11 +83,11 @@ bool wait_for_file_content(const fs::path& p, const std::string& text, double ti
 // COMPLETED and home again. Scanning 2 s per target instead of the report's 10 s keeps it short.
 TEST(ExploreSystem, SmallMazeCompletesExploresAndReturnsHome) {
   const fs::path dir = fresh_dir("explore");
-  const pid_t pid = spawn({"/bin/bash", kScript, "--out", dir.string(), "--seed", "2", "--columns", "3", "--rows", "3",
-                           "--openings", "0", "--scan-time", "2", "--lcm-url", "udpm://239.255.76.67:7780?ttl=0",
-                           "--bin", BOTLAB_BIN_DIR, "--timeout", "240"},
-                          dir / "script.out");
-  const int code = wait_exit(pid, 300.0);
+  ChildProcess script({"/bin/bash", kScript, "--out", dir.string(), "--seed", "2", "--columns", "3", "--rows", "3",
+                       "--openings", "0", "--scan-time", "2", "--lcm-url", "udpm://239.255.76.67:7780?ttl=0", "--bin",
+                       BOTLAB_BIN_DIR, "--timeout", "240"},
+                      (dir / "script.out").string());
+  const int code = finish(script, 300.0);
   const std::string out = read_file(dir / "script.out");
   std::cout << out;
   EXPECT_EQ(code, 0) << out << "\nexploration log:\n" << read_file(dir / "exploration.log");
@@ -124,27 +108,28 @@ TEST(ExploreSystem, SmallMazeCompletesExploresAndReturnsHome) {
 // Interrupted while running: every process of the stack is stopped, none left behind.
 TEST(ExploreSystem, InterruptStopsEveryProcess) {
   const fs::path dir = fresh_dir("interrupt");
-  const pid_t pid = spawn({"/bin/bash", kScript, "--out", dir.string(), "--seed", "1", "--columns", "2", "--rows", "2",
-                           "--lcm-url", "udpm://239.255.76.67:7781?ttl=0", "--bin", BOTLAB_BIN_DIR, "--timeout", "120"},
-                          dir / "script.out");
+  ChildProcess script({"/bin/bash", kScript, "--out", dir.string(), "--seed", "1", "--columns", "2", "--rows", "2",
+                       "--lcm-url", "udpm://239.255.76.67:7781?ttl=0", "--bin", BOTLAB_BIN_DIR, "--timeout", "120"},
+                      (dir / "script.out").string());
   // Running once SLAM reports it is up and the bridge has opened the pty.
   ASSERT_TRUE(wait_for_file_content(dir / "bridge.log", "opened", 30.0)) << read_file(dir / "script.out");
   ASSERT_TRUE(wait_for_file_content(dir / "slam.log", "full_slam", 30.0)) << read_file(dir / "slam.log");
   EXPECT_FALSE(processes_mentioning(dir.string()).empty());
-  kill(pid, SIGTERM);
-  EXPECT_EQ(wait_exit(pid, 30.0), 130) << read_file(dir / "script.out");
+  script.signal(SIGTERM);
+  EXPECT_EQ(finish(script, 30.0), 130) << read_file(dir / "script.out");
   EXPECT_TRUE(processes_mentioning(dir.string()).empty()) << "orphans: " << processes_mentioning(dir.string()).front();
   if (!HasFailure()) fs::remove_all(dir);
 }
 
 TEST(ExploreSystem, BadArgumentsAreUsageErrors) {
   const fs::path dir = fresh_dir("usage");
-  EXPECT_EQ(wait_exit(spawn({"/bin/bash", kScript, "--seed", "1"}, dir / "a.out"), 30.0), 2);  // no --out
-  EXPECT_EQ(wait_exit(spawn({"/bin/bash", kScript, "--out", dir.string(), "--lcm-url", "udpm://239.255.76.67:7782?ttl=1"},
-                            dir / "b.out"),
-                      30.0),
-            2);
-  EXPECT_EQ(wait_exit(spawn({"/bin/bash", kScript, "--out", dir.string(), "--bogus"}, dir / "c.out"), 30.0), 2);
+  ChildProcess no_out({"/bin/bash", kScript, "--seed", "1"}, (dir / "a.out").string());
+  EXPECT_EQ(finish(no_out, 30.0), 2);
+  ChildProcess multicast_ttl({"/bin/bash", kScript, "--out", dir.string(), "--lcm-url", "udpm://239.255.76.67:7782?ttl=1"},
+                             (dir / "b.out").string());
+  EXPECT_EQ(finish(multicast_ttl, 30.0), 2);
+  ChildProcess bogus({"/bin/bash", kScript, "--out", dir.string(), "--bogus"}, (dir / "c.out").string());
+  EXPECT_EQ(finish(bogus, 30.0), 2);
   EXPECT_TRUE(processes_mentioning(dir.string()).empty());
   fs::remove_all(dir);
 }

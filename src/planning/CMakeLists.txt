@@ -8,7 +8,3 @@ botlab_executable(astar_bench SOURCES apps/astar_bench_main.cpp DEPS botlab_plan
 botlab_executable(motion_planning_server SOURCES apps/motion_planning_server_main.cpp DEPS botlab_planning)
 botlab_executable(exploration SOURCES apps/exploration_main.cpp DEPS botlab_planning)
 target_compile_definitions(astar_test PRIVATE BOTLAB_DEFAULT_DATA_DIR="${BOTLAB_DATA_DIR}")
-
-# Closed loop: evaluation of a whole exploration run from its LCM log.
-botlab_library(botlab_closed_loop_eval SOURCES closed_loop_eval.cpp PUBLIC_DEPS botlab_common)
-botlab_executable(explore_eval SOURCES apps/explore_eval_main.cpp DEPS botlab_closed_loop_eval botlab_viz nlohmann_json::nlohmann_json)

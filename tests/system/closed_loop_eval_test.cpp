@@ -1,4 +1,4 @@
-// The closed-loop evaluation (planning/closed_loop_eval.hpp) on small hand-made worlds and logs:
+// The closed-loop evaluation (evaluation/closed_loop_eval.hpp) on small hand-made worlds and logs:
 // reachable free space stops at walls, coverage compares grids of different geometry, the run
 // summary reads statuses, poses and maps from a log, and bad input is an error, not a crash.
 #include <gtest/gtest.h>
@@ -15,10 +15,10 @@
 #include "common/channels.hpp"
 #include "common/lcm_log.hpp"
 #include "common/map_file.hpp"
-#include "planning/closed_loop_eval.hpp"
+#include "evaluation/closed_loop_eval.hpp"
 
 using namespace botlab;
-using namespace botlab::planning;
+using namespace botlab::evaluation;
 using mbot_lcm_msgs::exploration_status_t;
 
 namespace {

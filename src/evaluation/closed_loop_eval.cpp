@@ -1,4 +1,4 @@
-#include "planning/closed_loop_eval.hpp"
+#include "evaluation/closed_loop_eval.hpp"
 
 #include <mbot_lcm_msgs/exploration_status_t.hpp>
 #include <mbot_lcm_msgs/mbot_message_received_t.hpp>
@@ -14,7 +14,7 @@
 #include "common/conversions.hpp"
 #include "common/map_file.hpp"
 
-namespace botlab::planning {
+namespace botlab::evaluation {
 
 using mbot_lcm_msgs::exploration_status_t;
 
@@ -172,4 +172,4 @@ RunEvaluation evaluate_run(const RunSummary& run, const OccupancyGrid& truth, co
   return e;
 }
 
-}  // namespace botlab::planning
+}  // namespace botlab::evaluation

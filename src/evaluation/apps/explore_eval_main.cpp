@@ -13,10 +13,10 @@
 #include "common/grid_crop.hpp"
 #include "common/grid_image.hpp"
 #include "common/map_file.hpp"
-#include "planning/closed_loop_eval.hpp"
+#include "evaluation/closed_loop_eval.hpp"
 
 using namespace botlab;
-using namespace botlab::planning;
+using namespace botlab::evaluation;
 
 namespace {
 

@@ -18,7 +18,7 @@
 #include "common/occupancy_grid.hpp"
 #include "common/pose2d.hpp"
 
-namespace botlab::planning {
+namespace botlab::evaluation {
 
 class EvaluationError : public std::runtime_error {
  public:
@@ -110,4 +110,4 @@ struct RunEvaluation {
 /// stays where it stopped after COMPLETED). Throws EvaluationError without TRUE_POSE or SLAM_MAP.
 RunEvaluation evaluate_run(const RunSummary& run, const OccupancyGrid& truth, const Targets& targets = {});
 
-}  // namespace botlab::planning
+}  // namespace botlab::evaluation

@@ -11,6 +11,7 @@ endif()
 
 option(BOTLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BOTLAB_BUILD_TESTS "Build the tests and benchmarks" ON)
+option(BOTLAB_WERROR "Treat compiler warnings in botlab's own code as errors (-Werror)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(BotlabOptions)    # warnings, sanitizers: botlab_target_defaults()

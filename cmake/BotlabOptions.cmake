@@ -1,5 +1,8 @@
 # Compiler settings shared by every botlab target.
 set(BOTLAB_WARNINGS -Wall -Wextra -Wpedantic)
+if(BOTLAB_WERROR)
+  list(APPEND BOTLAB_WARNINGS -Werror)
+endif()
 
 if(BOTLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -2,6 +2,7 @@
 # Installs botlab's Debian packages (only those missing), then configures and builds botlab
 # (Release, out of tree in build/). Works as root on a fresh Debian 12 machine and with sudo on a
 # robot. Usage: scripts/setup.sh [--build-dir DIR] [--sanitize] [--no-build]
+# Environment: BOTLAB_WERROR=ON configures the build with -Werror (CI does; OFF turns it off again).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -23,6 +24,7 @@ PACKAGES=(
   libeigen3-dev libopencv-dev liburdfdom-dev
   libgtest-dev libbenchmark-dev
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
+  shellcheck
 )
 
 missing=()
@@ -45,9 +47,11 @@ fi
 
 GENERATOR=()
 if command -v ninja >/dev/null 2>&1; then GENERATOR=(-G Ninja); fi
+OPTIONS=(-DBOTLAB_SANITIZE="$SANITIZE")
+if [ -n "${BOTLAB_WERROR:-}" ]; then OPTIONS+=(-DBOTLAB_WERROR="$BOTLAB_WERROR"); fi
 if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
-  cmake -S "$ROOT" -B "$BUILD_DIR" "${GENERATOR[@]}" -DCMAKE_BUILD_TYPE=Release -DBOTLAB_SANITIZE="$SANITIZE"
+  cmake -S "$ROOT" -B "$BUILD_DIR" "${GENERATOR[@]}" -DCMAKE_BUILD_TYPE=Release "${OPTIONS[@]}"
 else
-  cmake -S "$ROOT" -B "$BUILD_DIR" -DBOTLAB_SANITIZE="$SANITIZE" >/dev/null
+  cmake -S "$ROOT" -B "$BUILD_DIR" "${OPTIONS[@]}" >/dev/null
 fi
 cmake --build "$BUILD_DIR" --parallel "$(nproc)"

@@ -7,10 +7,11 @@
 #
 # Usage: scripts/explore_sim.sh --out DIR [--seed N] [--columns C] [--rows R] [--openings K]
 #          [--timeout S] [--scan-time S (exploration's pause per target, default 10 s)]
-#          [--lcm-url URL] [--sim-seed N] [--lidar-seed N] [--bin DIR]
+#          [--lcm-url URL] [--sim-seed N] [--lidar-seed N] [--bin DIR] [--config FILE]
 #          [--sim-args "..."] [--slam-args "..."] [--exploration-args "..."] [--motion-args "..."]
-#          (extra flags for mbot_sim, mbot_slam, exploration, mbot_motion_controller; each replaces
-#          that program's defaults below)
+#          (--config: the closed-loop settings for mbot_slam, exploration and mbot_motion_controller,
+#          default config/closed_loop.yaml; the *-args are extra flags for mbot_sim, mbot_slam,
+#          exploration, mbot_motion_controller, applied on top of the file)
 # Writes DIR/world.{world,map,png} (ground truth), DIR/run.lcm (LCM log), DIR/<process>.log,
 # DIR/report.json and DIR/map.png (explore_eval). Exit 0 when the run COMPLETED and met the targets
 # (explored >= 95 % of the reachable free space, final TRUE_POSE within 5 cm of home), 1 when not,
@@ -29,25 +30,15 @@ TIMEOUT=1800
 URL="udpm://239.255.76.67:7799?ttl=0"
 SIM_SEED=1
 LIDAR_SEED=1
-# Closed-loop settings (each replaced as a whole by the matching --*-args option); the reasons,
-# found in runs of this script (TRUE_POSE against SLAM_POSE, collisions counted by mbot_sim):
-# - SLAM: the default tempering (likelihood_scale 0.01, tuned offline on drive_maze) leaves full
-#   SLAM about as good as odometry or worse (3.8 cm after the first metre here); the untempered
-#   likelihood (1) keeps it at 1-2 cm, which return-home within 5 cm of truth needs.
-# - Planning: a clearance of exactly the robot radius (0.1 m; the footprint is 0.1025 m) leaves
-#   no room for localisation and control error: the robot touched posts. 0.15 m keeps a margin.
-# - Motion: a 0.25 m carrot cuts the inside of corners by several cm, right where paths bend
-#   around posts and wall ends; 0.12 m follows the planned path closely. Its 3 cm position
-#   tolerance, on top of the SLAM error, left the robot 3.2-3.9 cm from the true home (with the
-#   exploration's 5 cm home tolerance on SLAM_POSE); 1.5 cm leaves room for the SLAM error.
-# - Exploration: scan_time_s is the report's 10 s unless --exploration-args says otherwise.
+# The closed-loop settings (and why) are in config/closed_loop.yaml.
+CONFIG="$ROOT/config/closed_loop.yaml"
 SIM_ARGS=""
-SLAM_ARGS="--sensor.likelihood_scale 1"
-EXPLORATION_ARGS="--planning.min_distance_to_obstacle 0.15"
-MOTION_ARGS="--carrot.lookahead 0.12 --carrot.position_tolerance 0.015"
+SLAM_ARGS=""
+EXPLORATION_ARGS=""
+MOTION_ARGS=""
 SCAN_TIME=""
 
-usage() { sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,19p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) OUT="$2"; shift 2 ;;
@@ -60,6 +51,7 @@ while [ $# -gt 0 ]; do
     --sim-seed) SIM_SEED="$2"; shift 2 ;;
     --lidar-seed) LIDAR_SEED="$2"; shift 2 ;;
     --bin) BIN="$2"; shift 2 ;;
+    --config) CONFIG="$2"; shift 2 ;;
     --sim-args) SIM_ARGS="$2"; shift 2 ;;
     --slam-args) SLAM_ARGS="$2"; shift 2 ;;
     --exploration-args) EXPLORATION_ARGS="$2"; shift 2 ;;
@@ -71,6 +63,8 @@ while [ $# -gt 0 ]; do
 done
 [ -n "$SCAN_TIME" ] && EXPLORATION_ARGS="$EXPLORATION_ARGS --scan_time_s $SCAN_TIME"
 [ -n "$OUT" ] || { echo "explore_sim.sh: --out DIR is required" >&2; exit 2; }
+[ -f "$CONFIG" ] || { echo "explore_sim.sh: config file $CONFIG missing" >&2; exit 2; }
+CONFIG="$(cd "$(dirname "$CONFIG")" && pwd)/$(basename "$CONFIG")"
 case "$URL" in *ttl=0*) ;; *) echo "explore_sim.sh: the LCM URL must have ttl=0 ($URL)" >&2; exit 2 ;; esac
 for prog in mbot_sim mbot_lcm_serial mbot_slam exploration mbot_motion_controller sim_world_tool explore_eval; do
   [ -x "$BIN/$prog" ] || { echo "explore_sim.sh: $BIN/$prog missing (build first: scripts/setup.sh)" >&2; exit 2; }
@@ -148,12 +142,12 @@ until [ -e "$OUT/mbot_lcm" ]; do  # the pty exists once mbot_sim has made its sy
 done
 start bridge "$BIN/mbot_lcm_serial" --device "$OUT/mbot_lcm" --lcm-url "$URL"
 # shellcheck disable=SC2086
-start slam "$BIN/mbot_slam" --lcm-url "$URL" $SLAM_ARGS
+start slam "$BIN/mbot_slam" --lcm-url "$URL" --config "$CONFIG" $SLAM_ARGS
 # shellcheck disable=SC2086
-start motion "$BIN/mbot_motion_controller" --lcm-url "$URL" $MOTION_ARGS
+start motion "$BIN/mbot_motion_controller" --lcm-url "$URL" --config "$CONFIG" $MOTION_ARGS
 # exploration exits by itself once it has published COMPLETED (0) or FAILED (1).
 # shellcheck disable=SC2086
-start exploration "$BIN/exploration" --lcm-url "$URL" $EXPLORATION_ARGS
+start exploration "$BIN/exploration" --lcm-url "$URL" --config "$CONFIG" $EXPLORATION_ARGS
 start deadline sleep "$TIMEOUT"
 
 # --- wait: for exploration to finish, any other process to die, or the deadline ---------------

@@ -91,6 +91,21 @@ void apply_node(const YAML::Node& root, const std::string& module, const std::ve
   }
 }
 
+// The value's kind as --help shows it (CLI11 would print TEXT for every flag: they are read as
+// text and converted strictly by set_from_string()).
+std::string help_type_name(const Field& field) {
+  return std::visit(
+      [](auto* p) -> std::string {
+        using T = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_same_v<T, bool>) return "BOOL";
+        if constexpr (std::is_same_v<T, int>) return "INT";
+        if constexpr (std::is_same_v<T, int64_t>) return "INT64";
+        if constexpr (std::is_same_v<T, double>) return "FLOAT";
+        if constexpr (std::is_same_v<T, std::string>) return "TEXT";
+      },
+      field.value);
+}
+
 }  // namespace
 
 void set_from_string(const Field& field, const std::string& text, const std::string& context) {
@@ -200,6 +215,7 @@ void Binder::add_module(const std::string& module, std::vector<Field> fields, co
     app_.add_option_function<std::string>(
             flag, [this, slot](const std::string& v) { flag_values_[slot] = v; },
             f.help + " [default " + to_string(f) + "]")
+        ->type_name(help_type_name(f))
         ->group(module + " parameters");
   }
   modules_.push_back(Module{module, std::move(fields), flag_prefix});

@@ -116,6 +116,20 @@ TEST(Params, BadFlagValueIsAnError) {
   }
 }
 
+TEST(Params, HelpShowsEachFlagsType) {
+  Outer p;
+  CLI::App app;
+  Binder binder(app);
+  binder.bind("slam", p);
+  const auto type_of = [&](const std::string& flag) { return app.get_option(flag)->get_type_name(); };
+  EXPECT_EQ(type_of("--enabled"), "BOOL");
+  EXPECT_EQ(type_of("--name"), "TEXT");
+  EXPECT_EQ(type_of("--seed"), "INT64");
+  EXPECT_EQ(type_of("--action.k1"), "FLOAT");
+  EXPECT_EQ(type_of("--action.stride"), "INT");
+  EXPECT_NE(app.help().find("--action.k1 FLOAT"), std::string::npos) << app.help();
+}
+
 TEST(Params, DumpIsLoadableAndEqualToTheDefaults) {
   Outer p;
   p.action.k1 = 0.125;

@@ -9,3 +9,15 @@ foreach(program mbot_slam exploration motion_planning_server mbot_motion_control
     COMMAND ${program} --config ${PROJECT_SOURCE_DIR}/config/botlab.yaml --dump-config)
   set_tests_properties(config_accepted_by_${program} PROPERTIES LABELS unit)
 endforeach()
+
+# scripts/explore_sim.sh's closed-loop settings (config/closed_loop.yaml) reach each program.
+foreach(pair "mbot_slam|likelihood_scale: 1\n *localization_likelihood_scale"
+             "exploration|min_distance_to_obstacle: 0.15\n"
+             "mbot_motion_controller|lookahead: 0.12\n[^@]*position_tolerance: 0.015\n")
+  string(REPLACE "|" ";" pair "${pair}")
+  list(GET pair 0 program)
+  list(GET pair 1 expected)
+  add_test(NAME closed_loop_config_reaches_${program}
+    COMMAND ${program} --config ${PROJECT_SOURCE_DIR}/config/closed_loop.yaml --dump-config)
+  set_tests_properties(closed_loop_config_reaches_${program} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${expected}")
+endforeach()

@@ -8,7 +8,8 @@ IdealRobot::IdealRobot(const Pose2D& start, double time_constant_s) : pose_(star
 
 void IdealRobot::on_timesync(const mbot_lcm_msgs::timestamp_t& msg) {
   synced_ = true;
-  offset_us_ = msg.utime - clock_us_;
+  // Two's-complement wrap (as the firmware does): a hostile stamp must not overflow.
+  offset_us_ = static_cast<int64_t>(static_cast<uint64_t>(msg.utime) - static_cast<uint64_t>(clock_us_));
 }
 
 void IdealRobot::on_velocity_command(const mbot_lcm_msgs::twist2D_t& msg) {
@@ -28,7 +29,7 @@ void IdealRobot::step(double dt) {
   pose_.theta = wrap_angle(pose_.theta + w_ * dt);
   odom_ = relative(start_, pose_);
   telemetry_.valid = synced_;
-  const int64_t host = clock_us_ + offset_us_;
+  const int64_t host = static_cast<int64_t>(static_cast<uint64_t>(clock_us_) + static_cast<uint64_t>(offset_us_));
   telemetry_.odometry.utime = host;
   telemetry_.odometry.x = static_cast<float>(odom_.x);
   telemetry_.odometry.y = static_cast<float>(odom_.y);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/time.hpp"
+
 namespace botlab {
 
 double wrap_angle(double angle) {
@@ -36,11 +38,10 @@ Pose2D relative(const Pose2D& from, const Pose2D& to) { return compose(inverse(f
 double distance(const Pose2D& a, const Pose2D& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 Pose2D interpolate(const StampedPose& a, const StampedPose& b, int64_t utime) {
-  const int64_t span = b.utime - a.utime;
-  if (span == 0) {
+  if (b.utime == a.utime) {
     return b.pose;
   }
-  const double f = static_cast<double>(utime - a.utime) / static_cast<double>(span);
+  const double f = span_us(a.utime, utime) / span_us(a.utime, b.utime);
   return {a.pose.x + f * (b.pose.x - a.pose.x), a.pose.y + f * (b.pose.y - a.pose.y),
           wrap_angle(a.pose.theta + f * angle_diff(b.pose.theta, a.pose.theta))};
 }

@@ -13,6 +13,10 @@ int64_t monotonic_us();
 constexpr double utime_to_seconds(int64_t utime) { return static_cast<double>(utime) * 1e-6; }
 int64_t seconds_to_utime(double seconds);
 
+/// to - from in microseconds, as a double: exact for real stamps (|utime| < 2^53), and no signed
+/// overflow when a hostile message carries a stamp near INT64_MIN or INT64_MAX.
+constexpr double span_us(int64_t from, int64_t to) { return static_cast<double>(to) - static_cast<double>(from); }
+
 /// Measures elapsed monotonic time.
 class Stopwatch {
  public:

@@ -5,6 +5,7 @@
 
 #include "common/channels.hpp"
 #include "common/conversions.hpp"
+#include "common/time.hpp"
 
 namespace botlab::motion {
 
@@ -59,7 +60,7 @@ void MotionNode::on_odometry(const mbot_lcm_msgs::pose2D_t& pose, int64_t) {
     odometry_history_.clear();  // the odometry clock went back (reset, new timesync): start over
   }
   odometry_history_.push_back(stamped(pose));
-  while (odometry_history_.size() > 2 && odometry_history_.back().utime - odometry_history_.front().utime > 1'000'000) {
+  while (odometry_history_.size() > 2 && span_us(odometry_history_.front().utime, odometry_history_.back().utime) > 1e6) {
     odometry_history_.pop_front();
   }
 }
@@ -84,7 +85,7 @@ void MotionNode::on_timesync(const mbot_lcm_msgs::timestamp_t&, int64_t) { synce
 
 bool MotionNode::using_slam(int64_t now) const {
   return slam_pose_.has_value() &&
-         static_cast<double>(now - slam_received_) <= params_.slam_pose_timeout_s * 1e6;
+         span_us(slam_received_, now) <= params_.slam_pose_timeout_s * 1e6;
 }
 
 std::optional<mbot_lcm_msgs::twist2D_t> MotionNode::tick(int64_t now) {

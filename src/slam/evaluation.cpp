@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "common/time.hpp"
+
 namespace botlab::slam {
 
 ErrorStats error_stats(const std::vector<double>& errors) {
@@ -33,7 +35,7 @@ bool reference_at(const std::vector<StampedPose>& ref, int64_t t, int64_t max_ga
   }
   const StampedPose& b = *it;
   const StampedPose& a = *(it - 1);
-  if (b.utime - a.utime > max_gap) return false;
+  if (span_us(a.utime, b.utime) > static_cast<double>(max_gap)) return false;
   out = interpolate(a, b, t);
   return true;
 }
@@ -101,16 +103,16 @@ RelationErrorReport relation_error(const std::vector<StampedPose>& estimate, con
   auto lookup = [&](double t, Pose2D& out) {
     const auto ut = static_cast<int64_t>(std::llround(t * 1e6));
     auto it = std::lower_bound(estimate.begin(), estimate.end(), ut, [](const StampedPose& p, int64_t v) { return p.utime < v; });
-    int64_t best = INT64_MAX;
+    double best = INFINITY;
     for (auto c : {it, it == estimate.begin() ? it : it - 1}) {
       if (c == estimate.end()) continue;
-      const int64_t d = std::llabs(c->utime - ut);
+      const double d = std::abs(span_us(ut, c->utime));
       if (d < best) {
         best = d;
         out = c->pose;
       }
     }
-    return best <= tol;
+    return best <= static_cast<double>(tol);
   };
   std::vector<double> te, re;
   for (const Relation& rel : relations) {

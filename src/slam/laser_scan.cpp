@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/time.hpp"
+
 namespace botlab::slam {
 
 int64_t LaserScan::end_time() const { return times.empty() ? utime : times.back(); }
@@ -22,7 +24,7 @@ LaserScan scan_from_lcm(const mbot_lcm_msgs::lidar_t& msg, int64_t* bad_times) {
   bool times_ok = msg.times.size() == n && n > 0;
   constexpr int64_t kMaxOffset = 1'000'000;
   for (size_t i = 0; times_ok && i < n; ++i) {
-    if (std::llabs(msg.times[i] - msg.utime) > kMaxOffset || (i > 0 && msg.times[i] < msg.times[i - 1])) {
+    if (std::abs(span_us(msg.utime, msg.times[i])) > static_cast<double>(kMaxOffset) || (i > 0 && msg.times[i] < msg.times[i - 1])) {
       times_ok = false;
     }
   }

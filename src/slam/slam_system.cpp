@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/time.hpp"
+
 namespace botlab::slam {
 
 const char* mode_name(Mode mode) {
@@ -29,18 +31,18 @@ bool PoseBuffer::add(const StampedPose& p) {
 std::optional<Pose2D> PoseBuffer::at(int64_t t, int64_t max_gap_us) const {
   if (poses_.empty()) return std::nullopt;
   if (t <= poses_.front().utime) {
-    if (poses_.front().utime - t > max_gap_us) return std::nullopt;
+    if (span_us(t, poses_.front().utime) > static_cast<double>(max_gap_us)) return std::nullopt;
     return poses_.front().pose;
   }
   if (t >= poses_.back().utime) {
-    if (t - poses_.back().utime > max_gap_us) return std::nullopt;
+    if (span_us(poses_.back().utime, t) > static_cast<double>(max_gap_us)) return std::nullopt;
     return poses_.back().pose;
   }
   const auto it = std::lower_bound(poses_.begin(), poses_.end(), t,
                                    [](const StampedPose& p, int64_t v) { return p.utime < v; });
   const StampedPose& b = *it;
   const StampedPose& a = *(it - 1);
-  if (b.utime - a.utime > 2 * max_gap_us) return std::nullopt;
+  if (span_us(a.utime, b.utime) > 2.0 * static_cast<double>(max_gap_us)) return std::nullopt;
   return interpolate(a, b, t);
 }
 

@@ -1,0 +1,8 @@
+# Fault injection: each test here feeds one kind of hostile input (extreme stamps, special files,
+# absurd map headers, fake serial headers, clock jumps, implausible values, malformed LCM) and
+# checks the fault is refused and counted. In-process tests are "unit" (they also run under
+# ASan + UBSan in CI); tests that start the programs are "integration" (udpm ports 7900-7949).
+botlab_add_test(faults_unit_test
+  SOURCES utime_overflow_test.cpp
+  DEPS botlab_motion botlab_slam
+  LABEL unit TIMEOUT 120)

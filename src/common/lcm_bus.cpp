@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cerrno>
 #include <stdexcept>
 
 namespace botlab {
@@ -32,7 +33,13 @@ void LcmBus::publish_raw(const std::string& channel, const void* data, int64_t s
   lcm_publish(lcm_, channel.c_str(), data, static_cast<unsigned int>(size));
 }
 
-int LcmBus::handle_timeout(int timeout_ms) { return lcm_handle_timeout(lcm_, timeout_ms); }
+int LcmBus::handle_timeout(int timeout_ms) {
+  errno = 0;
+  const int rc = lcm_handle_timeout(lcm_, timeout_ms);
+  // A signal (SIGTERM, SIGINT: the caller's stop flag) interrupts the wait; that is no failure.
+  if (rc < 0 && errno == EINTR) return 0;
+  return rc;
+}
 
 int LcmBus::fileno() { return lcm_get_fileno(lcm_); }
 

@@ -49,7 +49,8 @@ class LcmBus {
   }
   void publish_raw(const std::string& channel, const void* data, int64_t size);
 
-  /// Handles messages for up to timeout_ms; returns the number handled (0 on timeout), <0 on error.
+  /// Handles messages for up to timeout_ms; returns the number handled (0 on timeout or when a
+  /// signal interrupted the wait), <0 on error.
   int handle_timeout(int timeout_ms);
   int fileno();
 

@@ -6,3 +6,10 @@ botlab_add_test(faults_unit_test
   SOURCES utime_overflow_test.cpp
   DEPS botlab_motion botlab_slam
   LABEL unit TIMEOUT 120)
+
+botlab_add_test(faults_process_test
+  SOURCES signal_exit_test.cpp
+  DEPS botlab_common
+  LABEL integration TIMEOUT 120)
+add_dependencies(faults_process_test mbot_slam motion_planning_server exploration mbot_motion_controller
+  drive_square drive_maze mbot_sim)

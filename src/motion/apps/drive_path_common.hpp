@@ -3,6 +3,8 @@
 // CONTROLLER_PATH and resend it every second until mbot_motion_controller acknowledges it.
 #include <mbot_lcm_msgs/mbot_message_received_t.hpp>
 
+#include <atomic>
+#include <csignal>
 #include <functional>
 #include <optional>
 #include <spdlog/spdlog.h>
@@ -17,9 +19,16 @@
 
 namespace botlab::motion {
 
-/// Returns the process exit code: 0 acknowledged, 1 no pose or no acknowledgement in time.
+/// Set by SIGTERM / SIGINT (installed by publish_path_until_acknowledged): stop and exit 0.
+inline std::atomic<bool> g_drive_stop{false};
+inline void on_drive_stop(int) { g_drive_stop = true; }
+
+/// Returns the process exit code: 0 acknowledged (or stopped by a signal), 1 no pose or no
+/// acknowledgement in time.
 inline int publish_path_until_acknowledged(LcmBus& bus, const std::function<std::vector<Pose2D>(const Pose2D&)>& make_path,
                                            double timeout_s) {
+  std::signal(SIGINT, on_drive_stop);
+  std::signal(SIGTERM, on_drive_stop);
   std::optional<Pose2D> odom, slam;
   bool acked = false;
   int64_t sent_utime = -1;
@@ -30,7 +39,8 @@ inline int publish_path_until_acknowledged(LcmBus& bus, const std::function<std:
         if (m.channel == channels::kControllerPath && m.creation_time == sent_utime) acked = true;
       });
   const int64_t deadline = monotonic_us() + static_cast<int64_t>(timeout_s * 1e6);
-  while (!odom && !slam && monotonic_us() < deadline) bus.handle_timeout(50);
+  while (!odom && !slam && !g_drive_stop && monotonic_us() < deadline) bus.handle_timeout(50);
+  if (g_drive_stop) return 0;
   if (!odom && !slam) {
     spdlog::error("no MBOT_ODOMETRY or SLAM_POSE within {} s", timeout_s);
     return 1;
@@ -40,13 +50,14 @@ inline int publish_path_until_acknowledged(LcmBus& bus, const std::function<std:
   const auto msg = to_path_message(poses, now_utime());
   sent_utime = msg.utime;
   int64_t next_send = 0;
-  while (!acked && monotonic_us() < deadline) {
+  while (!acked && !g_drive_stop && monotonic_us() < deadline) {
     if (monotonic_us() >= next_send) {
       bus.publish(channels::kControllerPath, msg);
       next_send = monotonic_us() + 1000000;
     }
     bus.handle_timeout(50);
   }
+  if (g_drive_stop) return 0;
   if (!acked) {
     spdlog::error("path of {} poses not acknowledged on MSG_CONFIRM within {} s", poses.size(), timeout_s);
     return 1;

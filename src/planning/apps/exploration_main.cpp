@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
     int64_t bad_maps = 0;
     while (!g_stop) {
       const int64_t wait_ms = std::max<int64_t>(0, (next_update - monotonic_us()) / 1000);
-      if (bus.handle_timeout(static_cast<int>(wait_ms)) < 0) {
+      if (bus.handle_timeout(static_cast<int>(wait_ms)) < 0 && !g_stop) {
         spdlog::error("LCM handle failed");
         return 1;
       }
@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
     }
     if (machine.state() == ExplorationState::kFailed) {
       spdlog::error("exploration failed: {}", machine.failure_reason());
-      return 1;
+      if (!g_stop) return 1;  // stopped by SIGTERM / SIGINT: a normal exit
     }
   } catch (const std::exception& e) {
     spdlog::error("exploration: {}", e.what());

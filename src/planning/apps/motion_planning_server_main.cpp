@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
     });
     spdlog::info("motion_planning_server on {}", url);
     while (!g_stop) {
-      if (bus.handle_timeout(100) < 0) {
+      if (bus.handle_timeout(100) < 0 && !g_stop) {
         spdlog::error("LCM handle failed");
         return 1;
       }

@@ -2,11 +2,14 @@
 
 #include <mbot_lcm_msgs/occupancy_grid_t.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+
+#include "common/regular_file.hpp"
 
 namespace botlab {
 namespace {
@@ -40,10 +43,12 @@ bool parse_number(std::string_view tok, T& out) {
   return ec == std::errc() && ptr == tok.data() + tok.size();
 }
 
-}  // namespace
+struct MapHeader {
+  double origin_x = 0, origin_y = 0, mpc = 0;
+  int width = 0, height = 0;
+};
 
-OccupancyGrid parse_map_text(const std::string& text, const std::string& source) {
-  Tokens tokens(text);
+MapHeader read_header(Tokens& tokens, const std::string& source) {
   std::string_view tok;
   auto header_value = [&](const char* what, auto& out) {
     if (!tokens.next(tok)) throw MapFileError(source + ": header ends before " + what);
@@ -52,20 +57,29 @@ OccupancyGrid parse_map_text(const std::string& text, const std::string& source)
                          std::string(tok) + "' is not a number");
     }
   };
-  double origin_x = 0, origin_y = 0, mpc = 0;
-  int width = 0, height = 0;
-  header_value("origin_x", origin_x);
-  header_value("origin_y", origin_y);
-  header_value("width", width);
-  header_value("height", height);
-  header_value("meters_per_cell", mpc);
+  MapHeader h;
+  header_value("origin_x", h.origin_x);
+  header_value("origin_y", h.origin_y);
+  header_value("width", h.width);
+  header_value("height", h.height);
+  header_value("meters_per_cell", h.mpc);
+  return h;
+}
 
-  OccupancyGrid grid;
+OccupancyGrid make_grid(const MapHeader& h, const std::string& source) {
   try {
-    grid = OccupancyGrid(width, height, mpc, origin_x, origin_y);
+    return OccupancyGrid(h.width, h.height, h.mpc, h.origin_x, h.origin_y);
   } catch (const std::invalid_argument& e) {
     throw MapFileError(source + ": bad header: " + e.what());
   }
+}
+
+}  // namespace
+
+OccupancyGrid parse_map_text(const std::string& text, const std::string& source) {
+  Tokens tokens(text);
+  std::string_view tok;
+  OccupancyGrid grid = make_grid(read_header(tokens, source), source);
   auto& cells = grid.cells();
   for (size_t i = 0; i < cells.size(); ++i) {
     if (!tokens.next(tok)) {
@@ -87,11 +101,30 @@ OccupancyGrid parse_map_text(const std::string& text, const std::string& source)
 }
 
 OccupancyGrid load_map_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MapFileError(path + ": cannot open map file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return parse_map_text(buf.str(), path);
+  try {
+    const RegularFile file(path);  // refuses devices and FIFOs without blocking
+    // The header first: the cells it announces must fit the file's size before the rest is read.
+    // Each cell takes at least 2 bytes (a digit and a separator, the last one may lack it), at
+    // most kMaxBytesPerCell (e.g. "-128\r\n" and some slack).
+    constexpr int64_t kMaxHeaderBytes = 512, kMaxBytesPerCell = 8, kSlackBytes = 65536;
+    const std::string head = file.read(0, static_cast<std::size_t>(std::min(file.size(), kMaxHeaderBytes)));
+    Tokens tokens(head);
+    const MapHeader h = read_header(tokens, path);
+    if (h.width <= 0 || h.height <= 0 ||
+        static_cast<int64_t>(h.width) * static_cast<int64_t>(h.height) > OccupancyGrid::kMaxCells) {
+      make_grid(h, path);  // throws, naming the problem
+    }
+    const int64_t cells = static_cast<int64_t>(h.width) * static_cast<int64_t>(h.height);
+    const int64_t min_bytes = 2 * cells - 1, max_bytes = kMaxHeaderBytes + kMaxBytesPerCell * cells + kSlackBytes;
+    if (file.size() < min_bytes || file.size() > max_bytes) {
+      throw MapFileError(path + ": the header announces " + std::to_string(h.width) + " x " +
+                         std::to_string(h.height) + " cells, which cannot fit in the file's " +
+                         std::to_string(file.size()) + " bytes");
+    }
+    return parse_map_text(file.read(0, static_cast<std::size_t>(file.size())), path);
+  } catch (const FileError& e) {
+    throw MapFileError(std::string(e.what()) + " (map file)");
+  }
 }
 
 std::string map_to_text(const OccupancyGrid& grid) {

@@ -10,19 +10,21 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/regular_file.hpp"
+
 
 namespace botlab::planning {
 
 namespace {
 
 std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw MovingAiError(fmt::format("{}: cannot open", path));
+  // Regular files only (a device or FIFO would hang the reader), of a bounded size.
+  constexpr int64_t kMaxFileBytes = int64_t{1} << 30;
+  try {
+    return read_regular_file(path, kMaxFileBytes);
+  } catch (const FileError& e) {
+    throw MovingAiError(e.what());
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 std::vector<std::string> split_lines(const std::string& text) {

@@ -3,13 +3,13 @@
 # checks the fault is refused and counted. In-process tests are "unit" (they also run under
 # ASan + UBSan in CI); tests that start the programs are "integration" (udpm ports 7900-7949).
 botlab_add_test(faults_unit_test
-  SOURCES utime_overflow_test.cpp
-  DEPS botlab_motion botlab_slam
+  SOURCES utime_overflow_test.cpp map_file_faults_test.cpp
+  DEPS botlab_motion botlab_slam botlab_planning botlab_sim_world
   LABEL unit TIMEOUT 120)
 
 botlab_add_test(faults_process_test
-  SOURCES signal_exit_test.cpp
+  SOURCES signal_exit_test.cpp process_faults_test.cpp
   DEPS botlab_common
   LABEL integration TIMEOUT 120)
 add_dependencies(faults_process_test mbot_slam motion_planning_server exploration mbot_motion_controller
-  drive_square drive_maze mbot_sim)
+  drive_square drive_maze mbot_sim slam_eval sim_offline astar_test)

@@ -95,11 +95,18 @@ double World::clearance(double x, double y, double cap) const {
     return best;
   }
   const double mpc = grid_.meters_per_cell();
-  const int r = static_cast<int>(std::ceil(cap / mpc)) + 1;
+  // The square of cells within cap, clipped to the grid (in 64 bits: a far point or a huge cap
+  // must not overflow the indices).
+  const double reach = std::min(std::ceil(cap / mpc) + 1.0, 4.0e9);
+  if (!(reach >= 0.0)) return best;
+  const auto r = static_cast<int64_t>(reach);
   const Cell c = grid_.world_to_cell(x, y);
-  for (int j = c.y - r; j <= c.y + r; ++j) {
-    for (int i = c.x - r; i <= c.x + r; ++i) {
-      if (!grid_.in_bounds(i, j) || grid_(i, j) <= occupied_above_) continue;
+  const int64_t j0 = std::max<int64_t>(0, c.y - r), j1 = std::min<int64_t>(grid_.height() - 1, c.y + r);
+  const int64_t i0 = std::max<int64_t>(0, c.x - r), i1 = std::min<int64_t>(grid_.width() - 1, c.x + r);
+  for (int64_t jj = j0; jj <= j1; ++jj) {
+    for (int64_t ii = i0; ii <= i1; ++ii) {
+      const int i = static_cast<int>(ii), j = static_cast<int>(jj);
+      if (grid_(i, j) <= occupied_above_) continue;
       // Distance from the point to the cell square.
       const double x0 = grid_.origin_x() + i * mpc, y0 = grid_.origin_y() + j * mpc;
       const double ddx = std::max({x0 - x, 0.0, x - (x0 + mpc)});

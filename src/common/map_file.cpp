@@ -110,9 +110,10 @@ OccupancyGrid load_map_file(const std::string& path) {
     const std::string head = file.read(0, static_cast<std::size_t>(std::min(file.size(), kMaxHeaderBytes)));
     Tokens tokens(head);
     const MapHeader h = read_header(tokens, path);
-    if (h.width <= 0 || h.height <= 0 ||
-        static_cast<int64_t>(h.width) * static_cast<int64_t>(h.height) > OccupancyGrid::kMaxCells) {
-      make_grid(h, path);  // throws, naming the problem
+    try {
+      OccupancyGrid::validate(h.width, h.height, h.mpc, h.origin_x, h.origin_y);
+    } catch (const std::invalid_argument& e) {
+      throw MapFileError(path + ": bad header: " + e.what());
     }
     const int64_t cells = static_cast<int64_t>(h.width) * static_cast<int64_t>(h.height);
     const int64_t min_bytes = 2 * cells - 1, max_bytes = kMaxHeaderBytes + kMaxBytesPerCell * cells + kSlackBytes;

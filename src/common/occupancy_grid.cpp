@@ -8,6 +8,11 @@ namespace botlab {
 OccupancyGrid::OccupancyGrid(int width, int height, double meters_per_cell, double origin_x, double origin_y,
                              int8_t fill)
     : width_(width), height_(height), meters_per_cell_(meters_per_cell), origin_x_(origin_x), origin_y_(origin_y) {
+  validate(width, height, meters_per_cell, origin_x, origin_y);
+  cells_.assign(static_cast<size_t>(width) * static_cast<size_t>(height), fill);
+}
+
+void OccupancyGrid::validate(int width, int height, double meters_per_cell, double origin_x, double origin_y) {
   if (width <= 0 || height <= 0) {
     throw std::invalid_argument("grid size must be positive, got " + std::to_string(width) + " x " +
                                 std::to_string(height));
@@ -19,10 +24,20 @@ OccupancyGrid::OccupancyGrid(int width, int height, double meters_per_cell, doub
   if (!(meters_per_cell > 0.0) || !std::isfinite(meters_per_cell)) {
     throw std::invalid_argument("meters_per_cell must be positive and finite");
   }
+  if (!(meters_per_cell >= kMinCellSize && meters_per_cell <= kMaxCellSize)) {
+    throw std::invalid_argument("meters_per_cell " + std::to_string(meters_per_cell) + " is outside [" +
+                                std::to_string(kMinCellSize) + ", " + std::to_string(kMaxCellSize) + "] m");
+  }
   if (!std::isfinite(origin_x) || !std::isfinite(origin_y)) {
     throw std::invalid_argument("grid origin must be finite");
   }
-  cells_.assign(static_cast<size_t>(width) * static_cast<size_t>(height), fill);
+  const double far_x = origin_x + width * meters_per_cell, far_y = origin_y + height * meters_per_cell;
+  if (!(std::abs(origin_x) <= kMaxCoordinate && std::abs(origin_y) <= kMaxCoordinate &&
+        std::abs(far_x) <= kMaxCoordinate && std::abs(far_y) <= kMaxCoordinate)) {
+    throw std::invalid_argument("grid from (" + std::to_string(origin_x) + ", " + std::to_string(origin_y) +
+                                ") to (" + std::to_string(far_x) + ", " + std::to_string(far_y) +
+                                ") reaches beyond +-" + std::to_string(kMaxCoordinate) + " m");
+  }
 }
 
 Cell OccupancyGrid::world_to_cell(double x, double y) const {

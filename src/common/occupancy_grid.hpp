@@ -23,12 +23,19 @@ class OccupancyGrid {
  public:
   /// Largest grid accepted from files and messages (cells), to refuse absurd headers.
   static constexpr int64_t kMaxCells = int64_t{1} << 28;
+  /// Plausible cell sizes (m) and extent: a finite but extreme header (a cell of 1e-300 m is 0
+  /// as a float, an origin of 1e300 overflows every cell index) is refused.
+  static constexpr double kMinCellSize = 1e-4;
+  static constexpr double kMaxCellSize = 100.0;
+  static constexpr double kMaxCoordinate = 1e6;  // |origin| and |origin + size| (m)
 
   OccupancyGrid() = default;
-  /// Throws std::invalid_argument on non-positive sizes, a non-positive or non-finite cell size,
-  /// a non-finite origin or more than kMaxCells cells.
+  /// Throws std::invalid_argument (see validate()).
   OccupancyGrid(int width, int height, double meters_per_cell, double origin_x, double origin_y,
                 int8_t fill = 0);
+  /// Throws std::invalid_argument on non-positive sizes, more than kMaxCells cells, a cell size
+  /// outside [kMinCellSize, kMaxCellSize] (or NaN), or a grid reaching beyond kMaxCoordinate.
+  static void validate(int width, int height, double meters_per_cell, double origin_x, double origin_y);
 
   int width() const { return width_; }
   int height() const { return height_; }

@@ -83,24 +83,26 @@ bool FrameDecoder::poll(Frame& out) {
       drop(1, true);
       continue;
     }
-    if (len_ < n + kOverheadBytes) return false;
-    if (checksum(buf_ + 5, 2 + n) != buf_[7 + n]) {
-      ++stats_.bad_payload_checksum;
-      drop(1, true);
-      continue;
-    }
+    // The topic follows the header: an unknown topic or a length other than the topic's proves
+    // the header false right here, without waiting for (up to 1 KB of) payload that is in fact
+    // the next good frames. Resynchronise at the next byte, as for any bad header.
+    if (len_ < kHeaderBytes) return false;
     const uint16_t topic = static_cast<uint16_t>(buf_[5] | (buf_[6] << 8));
     const int expected = expected_length_(topic);
     if (expected < 0) {
       ++stats_.unknown_topic;
-      stats_.bytes_in_dropped_frames += n + kOverheadBytes;
-      drop(n + kOverheadBytes, false);
+      drop(1, true);
       continue;
     }
     if (static_cast<std::size_t>(expected) != n) {
       ++stats_.bad_length;
-      stats_.bytes_in_dropped_frames += n + kOverheadBytes;
-      drop(n + kOverheadBytes, false);
+      drop(1, true);
+      continue;
+    }
+    if (len_ < n + kOverheadBytes) return false;
+    if (checksum(buf_ + 5, 2 + n) != buf_[7 + n]) {
+      ++stats_.bad_payload_checksum;
+      drop(1, true);
       continue;
     }
     ++stats_.frames_ok;

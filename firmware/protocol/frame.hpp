@@ -7,7 +7,9 @@
 // after garbage (a frame that fails a check is dropped one byte at a time and the following bytes
 // are scanned again, so a valid frame hidden behind a false start is still found), checks the
 // version, both checksums and the payload length against the topic table, and counts every
-// dropped byte and frame by reason. It never reads past its buffer whatever the input.
+// dropped byte and frame by reason. The topic and its length are checked as soon as the 7 header
+// bytes are in, so a false header announcing a long payload never holds back the good frames
+// behind it. It never reads past its buffer whatever the input.
 #include <cstddef>
 #include <cstdint>
 
@@ -43,9 +45,9 @@ struct DecoderStats {
   uint64_t bad_header_checksum = 0;
   uint64_t bad_payload_checksum = 0;
   uint64_t oversize_length = 0;       // announced length > kMaxPayloadBytes
-  uint64_t unknown_topic = 0;         // valid checksums, topic not in the table (frame dropped)
-  uint64_t bad_length = 0;            // valid checksums, length wrong for the topic (frame dropped)
-  uint64_t bytes_in_dropped_frames = 0;  // bytes of the unknown-topic and bad-length frames
+  uint64_t unknown_topic = 0;         // valid header checksum, topic not in the table (header dropped)
+  uint64_t bad_length = 0;            // valid header checksum, length wrong for the topic (header dropped)
+  uint64_t bytes_in_dropped_frames = 0;  // (0: such headers are garbage, their bytes are in bytes_discarded)
   uint64_t frames_dropped() const { return unknown_topic + bad_length; }
   uint64_t errors() const {
     return bad_version + bad_header_checksum + bad_payload_checksum + oversize_length + unknown_topic + bad_length;

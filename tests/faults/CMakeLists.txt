@@ -3,8 +3,8 @@
 # checks the fault is refused and counted. In-process tests are "unit" (they also run under
 # ASan + UBSan in CI); tests that start the programs are "integration" (udpm ports 7900-7949).
 botlab_add_test(faults_unit_test
-  SOURCES utime_overflow_test.cpp map_file_faults_test.cpp
-  DEPS botlab_motion botlab_slam botlab_planning botlab_sim_world
+  SOURCES utime_overflow_test.cpp map_file_faults_test.cpp serial_resync_test.cpp
+  DEPS botlab_motion botlab_slam botlab_planning botlab_sim_world botlab_serial_protocol
   LABEL unit TIMEOUT 120)
 
 botlab_add_test(faults_process_test

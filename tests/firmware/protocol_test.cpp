@@ -165,8 +165,8 @@ TEST(Protocol, ResyncsAfterGarbageAndCountsIt) {
 }
 
 TEST(Protocol, FindsAValidFrameHiddenBehindAFalseHeader) {
-  // A garbage header that passes its checksum and announces 30 bytes swallows the real frame that
-  // follows; the payload checksum then fails and the rescan must still find the real frame.
+  // A garbage header that passes its checksum and announces 30 bytes for topic 214 (20 bytes):
+  // the length proves it false at once and the rescan finds the real frames behind it.
   std::vector<uint8_t> stream = {0xff, 0xfe, 30, 0, static_cast<uint8_t>(255 - 30), 0xd6, 0x00};
   msgs::twist2D_t tw{};
   tw.vx = 1.0f;
@@ -177,7 +177,8 @@ TEST(Protocol, FindsAValidFrameHiddenBehindAFalseHeader) {
   Collected c;
   c.feed(d, stream);
   EXPECT_EQ(c.frames.size(), 2u);
-  EXPECT_EQ(d.stats().bad_payload_checksum, 1u);
+  EXPECT_EQ(d.stats().bad_length, 1u);
+  EXPECT_EQ(d.stats().bad_payload_checksum, 0u);
   EXPECT_EQ(d.stats().bytes_discarded, 7u);
 }
 

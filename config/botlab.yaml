@@ -237,3 +237,5 @@ slam:
   lidar_offset_yaw: 0
   map_publish_period: 1
   max_odometry_gap: 1
+  max_clock_jump: 5
+  clock_jump_confirmations: 3

@@ -1,6 +1,6 @@
 botlab_library(botlab_common
   SOURCES pose2d.cpp time.cpp params.cpp lcm_url.cpp lcm_bus.cpp lcm_log.cpp robot_model.cpp
-          occupancy_grid.cpp map_file.cpp regular_file.cpp raycast.cpp grid_crop.cpp
+          occupancy_grid.cpp map_file.cpp regular_file.cpp stamp_gate.cpp raycast.cpp grid_crop.cpp
   PUBLIC_DEPS botlab_lcmtypes lcm::lcm CLI11::CLI11 spdlog::spdlog fmt::fmt Threads::Threads
   PRIVATE_DEPS yaml-cpp botlab_urdfdom)
 target_compile_definitions(botlab_common PRIVATE BOTLAB_REPO_DIR="${PROJECT_SOURCE_DIR}")

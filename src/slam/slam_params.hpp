@@ -137,6 +137,8 @@ struct SlamParams {
   double lidar_offset_yaw = 0.0;
   double map_publish_period = 1.0;  // s
   double max_odometry_gap = 1.0;  // s; a scan with no odometry this close is skipped
+  double max_clock_jump = 5.0;    // s; stamps farther from the stream's are outliers (StampGate)
+  int clock_jump_confirmations = 3;  // that many agreeing far stamps are a new time base
 
   template <class V>
   void visit(V& v) {
@@ -150,6 +152,8 @@ struct SlamParams {
     v("lidar_offset_yaw", lidar_offset_yaw, "lidar yaw in the robot frame (rad)");
     v("map_publish_period", map_publish_period, "seconds between SLAM_MAP messages");
     v("max_odometry_gap", max_odometry_gap, "largest gap between a scan and odometry (s)");
+    v("max_clock_jump", max_clock_jump, "odometry, poses and scans stamped farther than this from the stream are rejected (s)");
+    v("clock_jump_confirmations", clock_jump_confirmations, "this many agreeing far stamps in a row are a new time base (buffers reset)");
   }
 };
 

@@ -78,6 +78,8 @@ void validate(const SlamParams& p) {
   if (!(r.sigma_scale >= 1.0) || !(r.converged_spread > 0.0) || !(r.converged_heading_spread > 0.0))
     fail("relocalization: sigma_scale >= 1 and positive convergence bounds");
   if (!(p.max_odometry_gap > 0.0)) fail("max_odometry_gap must be > 0");
+  if (!(p.max_clock_jump > 0.0)) fail("max_clock_jump must be > 0");
+  if (p.clock_jump_confirmations < 1) fail("clock_jump_confirmations must be >= 1");
 }
 
 SlamSystem::SlamSystem(const SlamParams& params, Mode mode)
@@ -86,7 +88,9 @@ SlamSystem::SlamSystem(const SlamParams& params, Mode mode)
       mapper_(params.mapping, {params.lidar_offset_x, params.lidar_offset_y, params.lidar_offset_yaw}),
       action_(params.action),
       sensor_(params.sensor, params.mapping, {params.lidar_offset_x, params.lidar_offset_y, params.lidar_offset_yaw}),
-      filter_(params.filter) {
+      filter_(params.filter),
+      odometry_gate_(params.max_clock_jump, params.clock_jump_confirmations),
+      external_gate_(params.max_clock_jump, params.clock_jump_confirmations) {
   validate(params);
   map_ = Mapper::make_grid(params.mapping);
   sensor_.set_map(map_);
@@ -121,8 +125,26 @@ void SlamSystem::set_initial_pose(const Pose2D& pose) { initial_pose_ = pose; }
 
 void SlamSystem::request_relocalization() { reloc_requested_ = true; }
 
+bool SlamSystem::add_gated(PoseBuffer& buffer, StampGate& gate, const StampedPose& pose) {
+  if (!std::isfinite(pose.pose.x) || !std::isfinite(pose.pose.y) || !std::isfinite(pose.pose.theta)) return false;
+  switch (gate.check(pose.utime)) {
+    case StampGate::Verdict::kReject:
+      ++counters_.clock_rejected;
+      return false;
+    case StampGate::Verdict::kJump:
+      // A new time base (clock reset, new timesync): what is buffered, and the last scan's time,
+      // belong to the old one.
+      ++counters_.clock_resets;
+      buffer.clear();
+      last_scan_time_ = INT64_MIN;
+      break;
+    case StampGate::Verdict::kAccept: break;
+  }
+  return buffer.add(pose);
+}
+
 bool SlamSystem::add_odometry(const StampedPose& odometry) {
-  if (!odometry_.add(odometry)) {
+  if (!add_gated(odometry_, odometry_gate_, odometry)) {
     ++counters_.odometry_rejected;
     return false;
   }
@@ -130,16 +152,24 @@ bool SlamSystem::add_odometry(const StampedPose& odometry) {
 }
 
 bool SlamSystem::add_external_pose(const StampedPose& pose) {
-  if (!external_.add(pose)) {
+  if (!add_gated(external_, external_gate_, pose)) {
     ++counters_.poses_rejected;
     return false;
   }
   return true;
 }
 
+bool SlamSystem::implausible_time(const LaserScan& scan) const {
+  const PoseBuffer& buf = mode_ == Mode::kMappingOnly ? external_ : odometry_;
+  if (buf.empty()) return false;
+  const double limit = params_.max_clock_jump * 1e6;
+  return std::abs(span_us(buf.newest(), scan.end_time())) > limit ||
+         std::abs(span_us(buf.newest(), scan.start_time())) > limit;
+}
+
 bool SlamSystem::ready(const LaserScan& scan) const {
   const PoseBuffer& buf = mode_ == Mode::kMappingOnly ? external_ : odometry_;
-  return !buf.empty() && buf.newest() >= scan.end_time();
+  return !buf.empty() && (buf.newest() >= scan.end_time() || implausible_time(scan));
 }
 
 void SlamSystem::start_filter(const Pose2D& pose) {
@@ -173,6 +203,10 @@ bool SlamSystem::process_scan(const LaserScan& scan) {
   }
   for (float r : scan.ranges) {
     if (classify_range(r, 0.0, 1e30) == RayClass::kInvalid) ++counters_.invalid_rays;
+  }
+  if (implausible_time(scan)) {
+    ++counters_.clock_rejected;
+    return false;
   }
   const int64_t t = scan.end_time();
   if (t <= last_scan_time_) {

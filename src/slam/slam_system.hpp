@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "common/occupancy_grid.hpp"
+#include "common/stamp_gate.hpp"
 #include "slam/action_model.hpp"
 #include "slam/laser_scan.hpp"
 #include "slam/mapping.hpp"
@@ -59,6 +60,8 @@ struct SlamCounters {
   int64_t poses_rejected = 0;
   int64_t reinvigorations = 0;
   int64_t invalid_rays = 0;     // 0, NaN, inf or negative ranges seen
+  int64_t clock_rejected = 0;   // odometry, poses and scans stamped implausibly far from the stream
+  int64_t clock_resets = 0;     // confirmed new time bases (buffers cleared)
 };
 
 struct RelocalizationResult {
@@ -87,7 +90,8 @@ class SlamSystem {
   /// Poses used by mapping-only (SLAM_POSE or TRUE_POSE).
   bool add_external_pose(const StampedPose& pose);
 
-  /// True when the buffer the scan needs already reaches the scan's end time.
+  /// True when the buffer the scan needs already reaches the scan's end time, or never will (the
+  /// scan is stamped implausibly far from it: process_scan() rejects it at once).
   bool ready(const LaserScan& scan) const;
   /// Processes a scan. Returns true if it produced a new pose.
   bool process_scan(const LaserScan& scan);
@@ -105,6 +109,8 @@ class SlamSystem {
   void start_filter(const Pose2D& pose);
   void run_filter(const LaserScan& scan, const StampedPose& odom_prev, const StampedPose& odom_cur);
   void map_scan(const LaserScan& scan, const StampedPose& prev, const StampedPose& cur);
+  bool add_gated(PoseBuffer& buffer, StampGate& gate, const StampedPose& pose);
+  bool implausible_time(const LaserScan& scan) const;
 
   SlamParams params_;
   Mode mode_;
@@ -116,6 +122,8 @@ class SlamSystem {
   ParticleFilter filter_;
   PoseBuffer odometry_;
   PoseBuffer external_;
+  StampGate odometry_gate_;
+  StampGate external_gate_;
   SlamCounters counters_;
   Pose2D initial_pose_;
   bool started_ = false;

@@ -3,9 +3,11 @@
 # checks the fault is refused and counted. In-process tests are "unit" (they also run under
 # ASan + UBSan in CI); tests that start the programs are "integration" (udpm ports 7900-7949).
 botlab_add_test(faults_unit_test
-  SOURCES utime_overflow_test.cpp map_file_faults_test.cpp serial_resync_test.cpp
-  DEPS botlab_motion botlab_slam botlab_planning botlab_sim_world botlab_serial_protocol
+  SOURCES utime_overflow_test.cpp map_file_faults_test.cpp serial_resync_test.cpp clock_jump_test.cpp
+          ${PROJECT_SOURCE_DIR}/src/slam/apps/slam_runner.cpp
+  DEPS botlab_motion slam_test_support botlab_planning botlab_sim_world botlab_serial_protocol
   LABEL unit TIMEOUT 120)
+target_include_directories(faults_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/src/slam/apps)
 
 botlab_add_test(faults_process_test
   SOURCES signal_exit_test.cpp process_faults_test.cpp

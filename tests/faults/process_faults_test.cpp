@@ -1,5 +1,6 @@
 // The faults against the running programs: a .map path that is a device or a FIFO makes every
-// loader fail at once (no hang, no memory growth).
+// loader fail at once (no hang, no memory growth); a clock jump in MBOT_ODOMETRY does not stop
+// SLAM_POSE and SLAM_STATUS reports it.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -92,6 +93,30 @@ fs::path special_files_dir() {
   return dir;
 }
 
+m::pose2D_t pose(double x, double y, int64_t utime) {
+  m::pose2D_t p{};
+  p.utime = utime;
+  p.x = static_cast<float>(x);
+  p.y = static_cast<float>(y);
+  return p;
+}
+
+m::lidar_t scan_at(int64_t end) {
+  // A 2 m square room seen from its centre.
+  m::lidar_t s{};
+  s.utime = end;
+  s.num_ranges = 180;
+  for (int i = 0; i < 180; ++i) {
+    const double a = i * 2.0 * M_PI / 180.0;
+    const double r = 1.0 / std::max(std::abs(std::cos(a)), std::abs(std::sin(a)));
+    s.ranges.push_back(static_cast<float>(r));
+    s.thetas.push_back(static_cast<float>(a));
+    s.times.push_back(end - (179 - i) * 700);
+    s.intensities.push_back(1.0f);
+  }
+  return s;
+}
+
 }  // namespace
 
 TEST(SpecialMapFiles, EveryLoaderRefusesDevicesAndFifosAtOnce) {
@@ -141,5 +166,66 @@ TEST(SpecialMapFiles, SystemResetWithADeviceMapIsRefusedAndSlamGoesOn) {
   }
   const int before = statuses;
   EXPECT_TRUE(faults::spin_until(bus, 5.0, [&] { return statuses > before + 1; })) << "mbot_slam stopped responding";
+  EXPECT_EQ(slam.terminate(), 0);
+}
+
+TEST(ClockJumpLive, OneFarFutureOdometryDoesNotStopSlamPose) {
+  const std::string url = faults::udpm_url(7931);
+  LcmBus bus(url);
+  std::mutex mu;
+  std::vector<int64_t> pose_stamps;
+  std::string last_status;
+  bus.subscribe<m::pose2D_t>(channels::kSlamPose, [&](const m::pose2D_t& p) {
+    std::lock_guard l(mu);
+    pose_stamps.push_back(p.utime);
+  });
+  bus.subscribe<m::slam_status_t>(channels::kSlamStatus, [&](const m::slam_status_t& s) {
+    std::lock_guard l(mu);
+    last_status = s.map_path;
+  });
+  Child slam({kBin + "/mbot_slam", "--lcm-url", url, "--num-particles", "50", "--mapping.width_m", "6",
+              "--mapping.height_m", "6", "--mapping.origin_x", "-3", "--mapping.origin_y", "-3"});
+  int64_t t = now_utime();
+  int64_t next_scan = t + 140'000;
+  // Odometry at 50 Hz and a scan every 140 ms, stamped like a live robot (standing still).
+  auto drive = [&](double seconds, const std::function<void()>& once = {}) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    bool done_once = false;
+    faults::spin_until(bus, seconds + 1.0, [&] { return std::chrono::steady_clock::now() >= end; }, [&] {
+      for (int k = 0; k < 2; ++k) {
+        t += 20'000;
+        bus.publish(channels::kOdometry, pose(0.0, 0.0, t));
+        if (!done_once && once) {
+          once();
+          done_once = true;
+        }
+        if (t >= next_scan) {
+          bus.publish(channels::kLidar, scan_at(next_scan));
+          next_scan += 140'000;
+        }
+      }
+    });
+  };
+  auto poses_after = [&](int64_t stamp) {
+    std::lock_guard l(mu);
+    return std::count_if(pose_stamps.begin(), pose_stamps.end(), [&](int64_t s) { return s > stamp; });
+  };
+  drive(1.5);
+  ASSERT_GT(poses_after(0), 0) << "no SLAM_POSE at all";
+  for (const int64_t jump : {int64_t{10'000'000}, int64_t{3'600'000'000}, std::numeric_limits<int64_t>::max()}) {
+    SCOPED_TRACE(jump);
+    int64_t injected_at = 0;
+    drive(1.0, [&] {
+      injected_at = t;
+      const int64_t far = jump > std::numeric_limits<int64_t>::max() - t ? std::numeric_limits<int64_t>::max() : t + jump;
+      bus.publish(channels::kOdometry, pose(0.0, 0.0, far));
+    });
+    EXPECT_GE(poses_after(injected_at), 4) << "SLAM_POSE stopped after an odometry stamped " << jump << " us ahead";
+  }
+  drive(1.2);  // a SLAM_STATUS after the faults
+  {
+    std::lock_guard l(mu);
+    EXPECT_NE(last_status.find("clock_rejected=3"), std::string::npos) << "SLAM_STATUS: '" << last_status << "'";
+  }
   EXPECT_EQ(slam.terminate(), 0);
 }

@@ -385,6 +385,13 @@ int run_live(const Options& o, const SlamParams& params, std::optional<Occupancy
       st.utime = now;
       st.slam_mode = static_cast<int32_t>(runner.slam().mode());
       st.map_path = map_path;
+      // slam_status_t has no counter fields: once stamps were rejected as clock jumps (or a new
+      // time base reset the buffers), map_path carries a note after the path.
+      const SlamCounters& c = runner.slam().counters();
+      if (c.clock_rejected > 0 || c.clock_resets > 0) {
+        st.map_path += " [clock_rejected=" + std::to_string(c.clock_rejected) +
+                       " clock_resets=" + std::to_string(c.clock_resets) + "]";
+      }
       bus.publish(channels::kSlamStatus, st);
     }
     if (now - last_map >= map_period && runner.slam().mode() != Mode::kIdle) {

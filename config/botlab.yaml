@@ -70,6 +70,10 @@ firmware:
     timesync_period_s: 1
     publish_timesync: true
     reopen_period_s: 1
+    plausible:
+      max_position: 10000
+      max_speed: 5
+      max_turn_rate: 30
   calibration:
     levels: 20
     min_duty: 0.15
@@ -158,6 +162,10 @@ motion:
     align_final_heading: true
   command_rate_hz: 25
   slam_pose_timeout_s: 0.5
+  plausible:
+    max_position: 10000
+    max_speed: 5
+    max_turn_rate: 30
 
 # A* planner (report eqs. 33-39; src/planning/astar.hpp SearchParams).
 planning:
@@ -166,6 +174,10 @@ planning:
   distance_cost_exponent: 1.0     # alpha
   unknown_is_obstacle: true       # unknown cells (log-odds 0) and the map's outside are obstacles
   start_escape_radius: 0.0        # m, > 0: a start too close to an obstacle escapes to clearance first
+  plausible:                      # SLAM_POSE and goals outside are refused (motion_planning_server, exploration)
+    max_position: 10000
+    max_speed: 5
+    max_turn_rate: 30
 
 # Frontier exploration (report II.E.1; src/planning/exploration.hpp ExplorationParams).
 exploration:
@@ -239,3 +251,7 @@ slam:
   max_odometry_gap: 1
   max_clock_jump: 5
   clock_jump_confirmations: 3
+  plausible:
+    max_position: 10000
+    max_speed: 5
+    max_turn_rate: 30

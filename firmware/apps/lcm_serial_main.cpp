@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
       return false;
     }
     return port.write_all(data, n, 100);
-  });
+  }, cfg.bridge.plausible);
   core.subscribe_commands();
 
   struct sigaction sa {};

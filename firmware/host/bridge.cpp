@@ -1,5 +1,6 @@
 #include "firmware/host/bridge.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "common/channels.hpp"
@@ -12,7 +13,8 @@ namespace botlab::firmware {
 namespace m = mbot_lcm_msgs;
 using namespace botlab::protocol;
 
-BridgeCore::BridgeCore(LcmBus& bus, WriteFn write) : bus_(bus), write_(std::move(write)) {}
+BridgeCore::BridgeCore(LcmBus& bus, WriteFn write, const PlausibleLimits& limits)
+    : bus_(bus), write_(std::move(write)), limits_(limits) {}
 
 void BridgeCore::subscribe_commands() {
   const std::pair<const char*, uint16_t> commands[] = {
@@ -77,28 +79,60 @@ void BridgeCore::on_serial_bytes(const uint8_t* data, std::size_t n) {
 }
 
 namespace {
-template <class Msg>
-bool publish_as(LcmBus& bus, const char* channel, const Frame& f) {
-  Msg msg{};
-  if (!unpack(f.payload, f.length, msg)) return false;
-  bus.publish(channel, msg);
+// What the Pico sends is checked before it goes out: NaN, Inf or absurd values are dropped.
+bool plausible(const m::pose2D_t& p, const PlausibleLimits& l) { return l.pose(p.x, p.y, p.theta); }
+bool plausible(const m::twist2D_t& t, const PlausibleLimits& l) { return l.velocity(t.vx, t.vy, t.wz); }
+bool plausible(const m::mbot_imu_t& imu, const PlausibleLimits&) {
+  auto finite = [](const auto& a) {
+    for (float v : a) {
+      if (!std::isfinite(v)) return false;
+    }
+    return true;
+  };
+  return finite(imu.gyro) && finite(imu.accel) && finite(imu.mag) && finite(imu.angles_rpy) &&
+         finite(imu.angles_quat) && std::isfinite(imu.temp);
+}
+bool plausible(const m::mbot_motor_vel_t& v, const PlausibleLimits&) {
+  for (float x : v.velocity) {
+    if (!std::isfinite(x)) return false;
+  }
   return true;
+}
+template <class Msg>
+bool plausible(const Msg&, const PlausibleLimits&) {
+  return true;
+}
+
+enum class Outcome { kPublished, kUnpackFailed, kImplausible };
+
+template <class Msg>
+Outcome publish_as(LcmBus& bus, const char* channel, const Frame& f, const PlausibleLimits& limits) {
+  Msg msg{};
+  if (!unpack(f.payload, f.length, msg)) return Outcome::kUnpackFailed;
+  if (!plausible(msg, limits)) return Outcome::kImplausible;
+  bus.publish(channel, msg);
+  return Outcome::kPublished;
 }
 }  // namespace
 
 void BridgeCore::publish_frame(const Frame& f) {
-  bool ok = false;
+  Outcome r = Outcome::kUnpackFailed;
+  const PlausibleLimits& l = limits_;
   switch (f.topic) {
-    case kTopicOdometry: ok = publish_as<m::pose2D_t>(bus_, channels::kOdometry, f); break;
-    case kTopicImu: ok = publish_as<m::mbot_imu_t>(bus_, channels::kImu, f); break;
-    case kTopicEncoders: ok = publish_as<m::mbot_encoders_t>(bus_, channels::kEncoders, f); break;
-    case kTopicAnalogIn: ok = publish_as<m::mbot_analog_t>(bus_, channels::kAnalogIn, f); break;
-    case kTopicMotorVel: ok = publish_as<m::mbot_motor_vel_t>(bus_, channels::kMotorVel, f); break;
-    case kTopicMotorPwm: ok = publish_as<m::mbot_motor_pwm_t>(bus_, channels::kMotorPwm, f); break;
-    case kTopicVel: ok = publish_as<m::twist2D_t>(bus_, channels::kVel, f); break;
+    case kTopicOdometry: r = publish_as<m::pose2D_t>(bus_, channels::kOdometry, f, l); break;
+    case kTopicImu: r = publish_as<m::mbot_imu_t>(bus_, channels::kImu, f, l); break;
+    case kTopicEncoders: r = publish_as<m::mbot_encoders_t>(bus_, channels::kEncoders, f, l); break;
+    case kTopicAnalogIn: r = publish_as<m::mbot_analog_t>(bus_, channels::kAnalogIn, f, l); break;
+    case kTopicMotorVel: r = publish_as<m::mbot_motor_vel_t>(bus_, channels::kMotorVel, f, l); break;
+    case kTopicMotorPwm: r = publish_as<m::mbot_motor_pwm_t>(bus_, channels::kMotorPwm, f, l); break;
+    case kTopicVel: r = publish_as<m::twist2D_t>(bus_, channels::kVel, f, l); break;
     default: break;
   }
-  if (!ok) {
+  if (r == Outcome::kImplausible) {
+    ++counters_.implausible_in;
+    return;
+  }
+  if (r != Outcome::kPublished) {
     ++counters_.wrong_direction_in;
     return;
   }
@@ -117,7 +151,7 @@ std::string BridgeCore::counters_line() const {
      << " bad_length=" << d.bad_length << " wrong_direction_in=" << c.wrong_direction_in
      << " lcm_decode_failures=" << c.lcm_decode_failures << " write_failures=" << c.write_failures
      << " dropped_no_device=" << c.dropped_no_device << " opens=" << c.opens << " open_failures=" << c.open_failures
-     << " read_errors=" << c.read_errors;
+     << " read_errors=" << c.read_errors << " implausible_in=" << c.implausible_in;
   for (const auto& [t, n] : c.in_by_topic) os << " in_" << t << "=" << n;
   for (const auto& [t, n] : c.out_by_topic) os << " out_" << t << "=" << n;
   return os.str();

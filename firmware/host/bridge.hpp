@@ -11,6 +11,7 @@
 #include <string>
 
 #include "common/lcm_bus.hpp"
+#include "common/plausibility.hpp"
 #include "firmware/protocol/frame.hpp"
 
 namespace botlab::firmware {
@@ -25,6 +26,7 @@ struct BridgeCounters {
   uint64_t opens = 0;
   uint64_t open_failures = 0;
   uint64_t read_errors = 0;
+  uint64_t implausible_in = 0;     // non-finite or implausible odometry / velocities / IMU from the Pico (dropped)
   std::map<uint16_t, uint64_t> in_by_topic;
   std::map<uint16_t, uint64_t> out_by_topic;
 };
@@ -33,7 +35,7 @@ class BridgeCore {
  public:
   /// write(bytes, n) sends to the device; returns false if it could not (device closed/error).
   using WriteFn = std::function<bool(const uint8_t*, std::size_t)>;
-  BridgeCore(LcmBus& bus, WriteFn write);
+  BridgeCore(LcmBus& bus, WriteFn write, const PlausibleLimits& limits = {});
 
   /// Subscribes to the host -> Pico channels (MBOT_TIMESYNC, MBOT_VEL_CMD, MBOT_MOTOR_VEL_CMD,
   /// MBOT_MOTOR_PWM_CMD, MBOT_ODOMETRY_RESET, MBOT_ENCODERS_RESET).
@@ -57,6 +59,7 @@ class BridgeCore {
 
   LcmBus& bus_;
   WriteFn write_;
+  PlausibleLimits limits_;
   protocol::FrameDecoder decoder_;
   BridgeCounters counters_;
 };

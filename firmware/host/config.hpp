@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "common/plausibility.hpp"
 #include "firmware/control/calibration_routine.hpp"
 #include "firmware/control/params.hpp"
 #include "firmware/plant/plant.hpp"
@@ -30,11 +31,13 @@ struct BridgeParams {
   double timesync_period_s = 1.0;
   bool publish_timesync = true;
   double reopen_period_s = 1.0;
+  PlausibleLimits plausible;  // odometry and velocities from the Pico outside are dropped
   template <class V>
   void visit(V& v) {
     v("timesync_period_s", timesync_period_s, "MBOT_TIMESYNC period (s)");
     v("publish_timesync", publish_timesync, "publish MBOT_TIMESYNC (false: only forward other publishers')");
     v("reopen_period_s", reopen_period_s, "retry period after a device error or unplug (s)");
+    v.section("plausible", plausible);
   }
 };
 

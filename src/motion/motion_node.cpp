@@ -20,7 +20,7 @@ std::optional<mbot_lcm_msgs::mbot_message_received_t> MotionNode::on_path(const 
   std::vector<Pose2D> poses;
   poses.reserve(path.path.size());
   for (const auto& p : path.path) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) {
+    if (!params_.plausible.pose(p.x, p.y, p.theta)) {
       ++rejected_paths_;
       return std::nullopt;
     }
@@ -49,15 +49,23 @@ std::optional<mbot_lcm_msgs::mbot_message_received_t> MotionNode::on_path(const 
 }
 
 void MotionNode::on_slam_pose(const mbot_lcm_msgs::pose2D_t& pose, int64_t now) {
+  if (!params_.plausible.pose(pose.x, pose.y, pose.theta)) {
+    ++rejected_poses_;
+    return;
+  }
   slam_pose_ = pose;
   slam_received_ = now;
 }
 
 void MotionNode::on_odometry(const mbot_lcm_msgs::pose2D_t& pose, int64_t) {
-  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) return;
+  if (!params_.plausible.pose(pose.x, pose.y, pose.theta)) {
+    ++rejected_poses_;
+    return;
+  }
   odometry_ = pose;
   if (!odometry_history_.empty() && pose.utime <= odometry_history_.back().utime) {
     odometry_history_.clear();  // the odometry clock went back (reset, new timesync): start over
+    ++odometry_clock_resets_;
   }
   odometry_history_.push_back(stamped(pose));
   while (odometry_history_.size() > 2 && span_us(odometry_history_.front().utime, odometry_history_.back().utime) > 1e6) {

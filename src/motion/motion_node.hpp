@@ -15,6 +15,7 @@
 #include <deque>
 #include <optional>
 
+#include "common/plausibility.hpp"
 #include "common/pose2d.hpp"
 #include "motion/carrot_controller.hpp"
 
@@ -24,10 +25,12 @@ struct MotionNodeParams {
   CarrotParams carrot;
   double command_rate_hz = 25.0;
   double slam_pose_timeout_s = 0.5;  // older SLAM poses fall back to odometry
+  PlausibleLimits plausible;          // poses and waypoints outside are rejected
 
   template <class V>
   void visit(V& v) {
     v.section("carrot", carrot);
+    v.section("plausible", plausible);
     v("command_rate_hz", command_rate_hz, "MBOT_VEL_CMD publishing rate (Hz)");
     v("slam_pose_timeout_s", slam_pose_timeout_s, "use odometry when SLAM_POSE is older than this (s)");
   }
@@ -38,9 +41,10 @@ class MotionNode {
   explicit MotionNode(const MotionNodeParams& params = {});
 
   /// A new path. Returns the acknowledgement to publish on MSG_CONFIRM, or nullopt if the path
-  /// was refused (non-finite poses: counted in rejected_paths()) or no timesync has arrived yet
+  /// was refused (non-finite or implausible poses: counted in rejected_paths()) or no timesync has arrived yet
   /// (the path is kept and acknowledged when it is sent again after the timesync).
   std::optional<mbot_lcm_msgs::mbot_message_received_t> on_path(const mbot_lcm_msgs::path2D_t& path, int64_t now);
+  /// Poses outside params().plausible are dropped (counted in rejected_poses()).
   void on_slam_pose(const mbot_lcm_msgs::pose2D_t& pose, int64_t now);
   void on_odometry(const mbot_lcm_msgs::pose2D_t& pose, int64_t now);
   void on_timesync(const mbot_lcm_msgs::timestamp_t& msg, int64_t now);
@@ -57,6 +61,10 @@ class MotionNode {
   std::optional<Pose2D> current_pose(int64_t now) const;
   int64_t rejected_paths() const { return rejected_paths_; }
   int64_t paths_accepted() const { return paths_accepted_; }
+  int64_t rejected_poses() const { return rejected_poses_; }
+  /// Times the odometry clock went back (or a far-future stamp was followed by normal ones) and
+  /// the odometry history started over.
+  int64_t odometry_clock_resets() const { return odometry_clock_resets_; }
   const MotionNodeParams& params() const { return params_; }
 
  private:
@@ -70,6 +78,8 @@ class MotionNode {
   int32_t current_path_length_ = -1;
   int64_t rejected_paths_ = 0;
   int64_t paths_accepted_ = 0;
+  int64_t rejected_poses_ = 0;
+  int64_t odometry_clock_resets_ = 0;
 };
 
 }  // namespace botlab::motion

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/occupancy_grid.hpp"
+#include "common/plausibility.hpp"
 #include "common/pose2d.hpp"
 #include "planning/grid_search.hpp"
 #include "planning/obstacle_distance_grid.hpp"
@@ -26,6 +27,7 @@ struct SearchParams {
   bool unknown_is_obstacle = true;        // unknown cells (log-odds 0) and the outside are obstacles
   double start_escape_radius = 0.0;       // m; > 0: a start too close to (not in) an obstacle first
                                           // moves to the nearest valid cell within this radius
+  PlausibleLimits plausible;              // poses and goals outside are refused by the programs
 
   template <class V>
   void visit(V& v) {
@@ -35,6 +37,7 @@ struct SearchParams {
     v("unknown_is_obstacle", unknown_is_obstacle, "treat unknown cells (log-odds 0) as obstacles");
     v("start_escape_radius", start_escape_radius,
       "m; if > 0, a start too close to an obstacle (but not in one) escapes to the nearest valid cell this near");
+    v.section("plausible", plausible);
   }
 };
 

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "common/plausibility.hpp"
+
 namespace botlab::slam {
 
 /// Occupancy grid geometry and the log-odds update (report §II.C.1, Alg. 1).
@@ -139,6 +141,7 @@ struct SlamParams {
   double max_odometry_gap = 1.0;  // s; a scan with no odometry this close is skipped
   double max_clock_jump = 5.0;    // s; stamps farther from the stream's are outliers (StampGate)
   int clock_jump_confirmations = 3;  // that many agreeing far stamps are a new time base
+  PlausibleLimits plausible;         // odometry and poses outside are rejected
 
   template <class V>
   void visit(V& v) {
@@ -147,6 +150,7 @@ struct SlamParams {
     v.section("sensor", sensor);
     v.section("filter", filter);
     v.section("relocalization", relocalization);
+    v.section("plausible", plausible);
     v("lidar_offset_x", lidar_offset_x, "lidar x in the robot frame (m)");
     v("lidar_offset_y", lidar_offset_y, "lidar y in the robot frame (m)");
     v("lidar_offset_yaw", lidar_offset_yaw, "lidar yaw in the robot frame (rad)");

@@ -126,7 +126,10 @@ void SlamSystem::set_initial_pose(const Pose2D& pose) { initial_pose_ = pose; }
 void SlamSystem::request_relocalization() { reloc_requested_ = true; }
 
 bool SlamSystem::add_gated(PoseBuffer& buffer, StampGate& gate, const StampedPose& pose) {
-  if (!std::isfinite(pose.pose.x) || !std::isfinite(pose.pose.y) || !std::isfinite(pose.pose.theta)) return false;
+  if (!params_.plausible.pose(pose.pose.x, pose.pose.y, pose.pose.theta)) {
+    ++counters_.implausible;
+    return false;
+  }
   switch (gate.check(pose.utime)) {
     case StampGate::Verdict::kReject:
       ++counters_.clock_rejected;

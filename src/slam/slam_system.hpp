@@ -62,6 +62,7 @@ struct SlamCounters {
   int64_t invalid_rays = 0;     // 0, NaN, inf or negative ranges seen
   int64_t clock_rejected = 0;   // odometry, poses and scans stamped implausibly far from the stream
   int64_t clock_resets = 0;     // confirmed new time bases (buffers cleared)
+  int64_t implausible = 0;      // odometry and poses outside params.plausible (or non-finite)
 };
 
 struct RelocalizationResult {

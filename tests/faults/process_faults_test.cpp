@@ -1,6 +1,6 @@
 // The faults against the running programs: a .map path that is a device or a FIFO makes every
 // loader fail at once (no hang, no memory growth); a clock jump in MBOT_ODOMETRY does not stop
-// SLAM_POSE and SLAM_STATUS reports it.
+// SLAM_POSE and SLAM_STATUS reports it; the planner does not echo a hostile pose or goal.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -228,4 +228,51 @@ TEST(ClockJumpLive, OneFarFutureOdometryDoesNotStopSlamPose) {
     EXPECT_NE(last_status.find("clock_rejected=3"), std::string::npos) << "SLAM_STATUS: '" << last_status << "'";
   }
   EXPECT_EQ(slam.terminate(), 0);
+}
+
+TEST(PlannerPlausibility, HostilePosesAndGoalsAreNotEchoed) {
+  const std::string url = faults::udpm_url(7932);
+  LcmBus bus(url);
+  std::mutex mu;
+  std::vector<m::path2D_t> paths;
+  bus.subscribe<m::path2D_t>(channels::kControllerPath, [&](const m::path2D_t& p) {
+    std::lock_guard l(mu);
+    paths.push_back(p);
+  });
+  Child server({kBin + "/motion_planning_server", "--lcm-url", url});
+  auto request = [&](double gx) {
+    m::planner_request_t r{};
+    r.utime = now_utime();
+    r.goal = pose(gx, 0.0, r.utime);
+    r.require_plan = 0;
+    bus.publish(channels::kPathRequest, r);
+  };
+  auto count = [&] {
+    std::lock_guard l(mu);
+    return paths.size();
+  };
+  // Up: a good pose and a good request are answered.
+  ASSERT_TRUE(faults::spin_until(bus, 10.0, [&] { return count() > 0; }, [&] {
+    bus.publish(channels::kSlamPose, pose(0.5, 0.5, now_utime()));
+    request(1.0);
+  }));
+  // A hostile pose, then a good request: answered from the last good pose.
+  bus.publish(channels::kSlamPose, pose(1e30, 0.0, now_utime()));
+  bus.publish(channels::kSlamPose, pose(0.0, -4e27, now_utime()));
+  const size_t n = count();
+  ASSERT_TRUE(faults::spin_until(bus, 5.0, [&] { return count() > n; }, [&] { request(2.0); }));
+  // A hostile goal: no answer; the next good one is answered.
+  for (double g : {1e30, -2e4}) request(g);
+  const size_t n2 = count();
+  ASSERT_TRUE(faults::spin_until(bus, 5.0, [&] { return count() > n2; }, [&] { request(3.0); }));
+  {
+    std::lock_guard l(mu);
+    for (const auto& p : paths) {
+      for (const auto& q : p.path) {
+        EXPECT_LE(std::abs(q.x), 10.0f);
+        EXPECT_LE(std::abs(q.y), 10.0f);
+      }
+    }
+  }
+  EXPECT_EQ(server.terminate(), 0);
 }

@@ -60,8 +60,14 @@ int main(int argc, char** argv) {
     ExplorationInput input;
     bus.subscribe<mbot_lcm_msgs::occupancy_grid_t>(channels::kSlamMap,
                                                    [&](const mbot_lcm_msgs::occupancy_grid_t& m) { pending_map = m; });
-    bus.subscribe<mbot_lcm_msgs::pose2D_t>(channels::kSlamPose,
-                                           [&](const mbot_lcm_msgs::pose2D_t& p) { input.pose = from_lcm(p); });
+    int64_t bad_poses = 0;
+    bus.subscribe<mbot_lcm_msgs::pose2D_t>(channels::kSlamPose, [&](const mbot_lcm_msgs::pose2D_t& p) {
+      if (search.plausible.pose(p.x, p.y, p.theta)) {
+        input.pose = from_lcm(p);
+      } else if (++bad_poses % 100 == 1) {
+        spdlog::warn("dropped a non-finite or implausible SLAM_POSE ({} so far)", bad_poses);
+      }
+    });
     bus.subscribe<mbot_lcm_msgs::mbot_message_received_t>(
         channels::kMessageConfirm, [&](const mbot_lcm_msgs::mbot_message_received_t& m) {
           if (m.channel == channels::kControllerPath) {

@@ -27,8 +27,8 @@ using namespace botlab::planning;
 namespace {
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
-bool finite(const mbot_lcm_msgs::pose2D_t& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta);
+bool plausible(const mbot_lcm_msgs::pose2D_t& p, const PlausibleLimits& limits) {
+  return limits.pose(p.x, p.y, p.theta);
 }
 }  // namespace
 
@@ -56,14 +56,14 @@ int main(int argc, char** argv) {
     AStarPlanner planner(params);
     std::optional<mbot_lcm_msgs::occupancy_grid_t> pending_map;
     std::optional<mbot_lcm_msgs::pose2D_t> pose;
-    int64_t dropped = 0;
+    int64_t dropped = 0, bad_goals = 0;
     bus.subscribe<mbot_lcm_msgs::occupancy_grid_t>(channels::kSlamMap,
                                                    [&](const mbot_lcm_msgs::occupancy_grid_t& m) { pending_map = m; });
     bus.subscribe<mbot_lcm_msgs::pose2D_t>(channels::kSlamPose, [&](const mbot_lcm_msgs::pose2D_t& p) {
-      if (finite(p)) {
+      if (plausible(p, params.plausible)) {
         pose = p;
       } else if (++dropped % 100 == 1) {
-        spdlog::warn("dropped a non-finite SLAM_POSE ({} so far)", dropped);
+        spdlog::warn("dropped a non-finite or implausible SLAM_POSE ({} so far)", dropped);
       }
     });
     bus.subscribe<mbot_lcm_msgs::planner_request_t>(channels::kPathRequest, [&](const mbot_lcm_msgs::planner_request_t& req) {
@@ -77,6 +77,10 @@ int main(int argc, char** argv) {
       }
       if (!pose) {
         spdlog::warn("PATH_REQUEST ignored: no SLAM_POSE yet");
+        return;
+      }
+      if (!plausible(req.goal, params.plausible)) {
+        if (++bad_goals % 100 == 1) spdlog::warn("PATH_REQUEST ignored: non-finite or implausible goal ({} so far)", bad_goals);
         return;
       }
       if (!planner.has_map() && req.require_plan) {

@@ -60,8 +60,14 @@ int main(int argc, char** argv) {
     ExplorationInput input;
     bus.subscribe<mbot_lcm_msgs::occupancy_grid_t>(channels::kSlamMap,
                                                    [&](const mbot_lcm_msgs::occupancy_grid_t& m) { pending_map = m; });
-    bus.subscribe<mbot_lcm_msgs::pose2D_t>(channels::kSlamPose,
-                                           [&](const mbot_lcm_msgs::pose2D_t& p) { input.pose = from_lcm(p); });
+    int64_t bad_poses = 0;
+    bus.subscribe<mbot_lcm_msgs::pose2D_t>(channels::kSlamPose, [&](const mbot_lcm_msgs::pose2D_t& p) {
+      if (search.plausible.pose(p.x, p.y, p.theta)) {
+        input.pose = from_lcm(p);
+      } else if (++bad_poses % 100 == 1) {
+        spdlog::warn("dropped a non-finite or implausible SLAM_POSE ({} so far)", bad_poses);
+      }
+    });
     bus.subscribe<mbot_lcm_msgs::mbot_message_received_t>(
         channels::kMessageConfirm, [&](const mbot_lcm_msgs::mbot_message_received_t& m) {
           if (m.channel == channels::kControllerPath) {
@@ -76,7 +82,7 @@ int main(int argc, char** argv) {
     int64_t bad_maps = 0;
     while (!g_stop) {
       const int64_t wait_ms = std::max<int64_t>(0, (next_update - monotonic_us()) / 1000);
-      if (bus.handle_timeout(static_cast<int>(wait_ms)) < 0) {
+      if (bus.handle_timeout(static_cast<int>(wait_ms)) < 0 && !g_stop) {
         spdlog::error("LCM handle failed");
         return 1;
       }
@@ -125,7 +131,7 @@ int main(int argc, char** argv) {
     }
     if (machine.state() == ExplorationState::kFailed) {
       spdlog::error("exploration failed: {}", machine.failure_reason());
-      return 1;
+      if (!g_stop) return 1;  // stopped by SIGTERM / SIGINT: a normal exit
     }
   } catch (const std::exception& e) {
     spdlog::error("exploration: {}", e.what());

@@ -56,3 +56,8 @@ if(BOTLAB_CLANGXX)
             ${_fuzz_out})
   set_tests_properties(firmware_frame_decoder_fuzz PROPERTIES LABELS fuzz TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()
+
+# The serial link's telemetry rates, asserted as a benchmark only (a loaded machine is slow).
+add_test(NAME firmware_serial_rates COMMAND firmware_serial_integration_test
+  --gtest_filter=SerialIntegration.VelocityCommandIsFollowedByOdometryAndVel:SerialIntegration.GarbageOnTheLineIsDroppedAndCountedWhileFramesFlow)
+set_tests_properties(firmware_serial_rates PROPERTIES LABELS bench ENVIRONMENT BOTLAB_ASSERT_RATES=1 TIMEOUT 180 RUN_SERIAL TRUE)

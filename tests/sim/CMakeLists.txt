@@ -5,3 +5,6 @@ botlab_add_test(sim_realtime_test SOURCES realtime_test.cpp DEPS botlab_common b
 botlab_add_benchmark(sim_bench SOURCES sim_bench.cpp DEPS botlab_sim)
 botlab_add_test(sim_robot_chain_test SOURCES robot_chain_test.cpp DEPS botlab_common LABEL integration TIMEOUT 90)
 botlab_add_test(sim_tools_test SOURCES tools_test.cpp DEPS botlab_common LABEL integration TIMEOUT 120)
+# The real-time telemetry rate, asserted as a benchmark only (a loaded machine is slow).
+add_test(NAME sim_realtime_rates COMMAND sim_realtime_test --gtest_filter=RealtimeSim.*)
+set_tests_properties(sim_realtime_rates PROPERTIES LABELS bench ENVIRONMENT BOTLAB_ASSERT_RATES=1 TIMEOUT 120 RUN_SERIAL TRUE)

@@ -3,6 +3,8 @@
 // LIDAR / TRUE_POSE arrive on LCM.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+
+#include <cstdio>
 #include <termios.h>
 #include <unistd.h>
 
@@ -19,6 +21,7 @@
 #include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/topics.hpp"
 #include "support/process_helpers.hpp"
+#include "support/rate_figures.hpp"
 
 using namespace botlab;
 using botlab::testing::ChildProcess;
@@ -116,8 +119,13 @@ TEST(RealtimeSim, EmulatedPicoOnPtyAndLidarOnLcm) {
     wait_for([&] { host.poll(); return false; }, 0.05);
   }
   const double seconds = static_cast<double>(monotonic_us() - t_start) * 1e-6;
-  // 7 frames per control tick at 220 Hz (allow for scheduling jitter).
-  EXPECT_GT(static_cast<double>(host.frames - frames_at_start) / seconds, 0.8 * 7 * 220);
+  // 7 frames per control tick at 220 Hz (allow for scheduling jitter): asserted as a benchmark.
+  const double frame_rate = static_cast<double>(host.frames - frames_at_start) / seconds;
+  std::printf("[ figures ] %.0f telemetry frames/s (7 per tick at 220 Hz: 1540)\n", frame_rate);
+  EXPECT_GT(host.frames, frames_at_start);
+  if (botlab::testing::assert_rates()) {
+    EXPECT_GT(frame_rate, 0.8 * 7 * 220);
+  }
   EXPECT_GT(host.odometry.x, 0.15);
   EXPECT_LT(host.odometry.x, 0.4);
   {

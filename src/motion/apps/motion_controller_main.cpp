@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
       node.on_timesync(t, now_utime());
     });
 
+    spdlog::info("mbot_motion_controller: subscribed on {}, waiting for MBOT_TIMESYNC", resolve_lcm_url(url));
     const int64_t period_us = static_cast<int64_t>(1e6 / params.command_rate_hz);
     const int64_t start = monotonic_us();
     int64_t next_tick = start;

@@ -1,7 +1,8 @@
 #pragma once
 // A typed wrapper over LCM: subscribe with a callback taking the decoded message, publish a
 // message. Messages that fail to decode are counted per channel and logged (rate-limited), never
-// fatal.
+// fatal. An exception thrown by a callback never escapes into LCM (or out of handle_timeout): it
+// is caught, counted per channel and logged the same way.
 //
 // Built on LCM's C API: the C++ wrapper's subscription callbacks (lcm-cpp-impl.hpp, LCM 1.4 in
 // Debian 12) receive a wrong user pointer when compiled with -fsanitize=undefined, which would
@@ -57,16 +58,21 @@ class LcmBus {
   /// Decode failures seen so far, per channel.
   std::map<std::string, int64_t> decode_failures() const;
   int64_t total_decode_failures() const;
+  /// Exceptions thrown by callbacks (caught), per channel.
+  std::map<std::string, int64_t> handler_exceptions() const;
+  int64_t total_handler_exceptions() const;
 
  private:
   struct Handler;
   void count_decode_failure(const std::string& channel, const char* type_name);
+  void count_handler_exception(const std::string& channel, const char* what);
 
   lcm_t* lcm_ = nullptr;
   std::string url_;
   std::vector<std::unique_ptr<Handler>> handlers_;
   mutable std::mutex mutex_;
   std::map<std::string, int64_t> decode_failures_;
+  std::map<std::string, int64_t> handler_exceptions_;
 };
 
 }  // namespace botlab

@@ -123,6 +123,8 @@ void SlamSystem::set_map(const OccupancyGrid& map) {
 
 void SlamSystem::set_initial_pose(const Pose2D& pose) { initial_pose_ = pose; }
 
+void SlamSystem::resume_from(const Pose2D& pose, const Pose2D& odometry_then) { resume_.emplace(pose, odometry_then); }
+
 void SlamSystem::request_relocalization() { reloc_requested_ = true; }
 
 bool SlamSystem::add_gated(PoseBuffer& buffer, StampGate& gate, const StampedPose& pose) {
@@ -246,6 +248,10 @@ bool SlamSystem::process_scan(const LaserScan& scan) {
   }
   const StampedPose cur_odom{t, *odom};
   if (!started_) {
+    if (resume_) {
+      initial_pose_ = compose(resume_->first, relative(resume_->second, cur_odom.pose));
+      resume_.reset();
+    }
     start_filter(initial_pose_);
     action_.reset();
     action_.update_odometry(cur_odom.pose);

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <deque>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,9 @@ class SlamSystem {
   /// A known map (localization-only, or full SLAM continuing on it). Throws on an empty grid.
   void set_map(const OccupancyGrid& map);
   void set_initial_pose(const Pose2D& pose);
+  /// Resuming after a restart (slam/checkpoint.hpp): the first scan starts the filter at `pose`
+  /// moved on by the odometry since `odometry_then`, i.e. in the frame of the earlier run.
+  void resume_from(const Pose2D& pose, const Pose2D& odometry_then);
   /// The next scan starts a global relocalization on the current map (needs set_map first).
   void request_relocalization();
 
@@ -98,6 +102,9 @@ class SlamSystem {
   bool process_scan(const LaserScan& scan);
 
   const StampedPose& pose() const { return pose_; }
+  /// The odometry pose() was estimated at (what a checkpoint stores beside it).
+  const StampedPose& odometry_at_pose() const { return prev_odom_; }
+  bool started() const { return started_; }
   const OccupancyGrid& map() const { return map_; }
   const std::vector<Particle>& particles() const { return filter_.particles(); }
   const SlamCounters& counters() const { return counters_; }
@@ -127,6 +134,7 @@ class SlamSystem {
   StampGate external_gate_;
   SlamCounters counters_;
   Pose2D initial_pose_;
+  std::optional<std::pair<Pose2D, Pose2D>> resume_;  // (pose, odometry then)
   bool started_ = false;
   bool reloc_requested_ = false;
   bool relocalizing_ = false;

@@ -4,7 +4,7 @@
 # ASan + UBSan in CI); tests that start the programs are "integration" (udpm ports 7900-7949).
 botlab_add_test(faults_unit_test
   SOURCES utime_overflow_test.cpp map_file_faults_test.cpp serial_resync_test.cpp clock_jump_test.cpp
-          plausibility_test.cpp
+          plausibility_test.cpp lcm_bus_faults_test.cpp checkpoint_test.cpp
           ${PROJECT_SOURCE_DIR}/src/slam/apps/slam_runner.cpp
   DEPS botlab_motion slam_test_support botlab_planning botlab_sim_world botlab_firmware_host
   LABEL unit TIMEOUT 120)
@@ -16,3 +16,14 @@ botlab_add_test(faults_process_test
   LABEL integration TIMEOUT 120)
 add_dependencies(faults_process_test mbot_slam motion_planning_server exploration mbot_motion_controller
   drive_square drive_maze mbot_sim slam_eval sim_offline astar_test)
+
+# The LCM fuzzer against the programs: 10^4 messages per program here, 10^6 under `ctest -L fuzz`.
+botlab_add_test(faults_lcm_fuzz_test
+  SOURCES lcm_fuzz_test.cpp
+  DEPS botlab_common
+  LABEL integration TIMEOUT 120)
+add_dependencies(faults_lcm_fuzz_test mbot_slam motion_planning_server exploration mbot_motion_controller
+  mbot_lcm_serial)
+add_test(NAME faults_lcm_fuzz_1e6 COMMAND faults_lcm_fuzz_test)
+set_tests_properties(faults_lcm_fuzz_1e6 PROPERTIES LABELS fuzz TIMEOUT 3600
+  ENVIRONMENT BOTLAB_FUZZ_MESSAGES=1000000)

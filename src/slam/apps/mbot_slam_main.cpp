@@ -28,6 +28,7 @@
 #include "common/params.hpp"
 #include "common/robot_model.hpp"
 #include "common/time.hpp"
+#include "slam/checkpoint.hpp"
 #include "slam/evaluation.hpp"
 #include "common/grid_crop.hpp"
 #include "slam_runner.hpp"
@@ -44,7 +45,8 @@ struct Options {
   bool mapping_only = false, action_only = false, localization_only = false;
   bool random_initial_pos = false, listen_for_mode = false;
   std::string map_file, replay_log, output_dir = "out/slam", lcm_url, save_map, pose_channel = "auto";
-  std::string initial_pose_text, relocalization_file;
+  std::string initial_pose_text, relocalization_file, state_dir;
+  double checkpoint_period = 2.0;
   bool initial_pose_from_truth = false, continue_in_slam = false, quiet = false;
   int particles_every = 0;
   double skip_seconds = 0.0;
@@ -319,6 +321,20 @@ int run_live(const Options& o, const SlamParams& params, std::optional<Occupancy
   std::string map_path = o.map_file;
   SlamRunner runner(params, mode);
   configure(runner.slam(), o, map);
+  // A checkpoint of an earlier run (killed): continue on its map, in its frame.
+  if (!o.state_dir.empty() && (mode == Mode::kFullSlam || mode == Mode::kLocalizationOnly)) {
+    try {
+      if (auto ck = load_checkpoint(o.state_dir)) {
+        if (mode == Mode::kFullSlam) runner.slam().set_map(ck->map);
+        runner.slam().resume_from(ck->pose.pose, ck->odometry);
+        std::fprintf(stderr, "mbot_slam: resuming from %s at (%.3f, %.3f, %.3f)\n", checkpoint_path(o.state_dir).c_str(),
+                     ck->pose.pose.x, ck->pose.pose.y, ck->pose.pose.theta);
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mbot_slam: ignoring the checkpoint: %s\n", e.what());
+    }
+  }
+  int64_t last_checkpoint = 0;
   int64_t last_map = 0;
   const auto map_period = static_cast<int64_t>(params.map_publish_period * 1e6);
   bool recorded = false;
@@ -394,6 +410,17 @@ int run_live(const Options& o, const SlamParams& params, std::optional<Occupancy
       }
       bus.publish(channels::kSlamStatus, st);
     }
+    if (!o.state_dir.empty() && now - last_checkpoint >= static_cast<int64_t>(o.checkpoint_period * 1e6) &&
+        runner.slam().started() &&
+        (runner.slam().mode() == Mode::kFullSlam || runner.slam().mode() == Mode::kLocalizationOnly)) {
+      last_checkpoint = now;
+      try {
+        const SlamSystem& s = runner.slam();
+        save_checkpoint(o.state_dir, {s.pose(), s.odometry_at_pose().pose, s.map()});
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "mbot_slam: checkpoint failed: %s\n", e.what());
+      }
+    }
     if (now - last_map >= map_period && runner.slam().mode() != Mode::kIdle) {
       last_map = now;
       const auto msg = to_lcm(runner.slam().map(), now);
@@ -441,6 +468,10 @@ int main(int argc, char** argv) {
   app.add_flag("--initial-pose-from-truth", o.initial_pose_from_truth, "replay: start at TRUE_POSE at the first scan");
   app.add_option("--pose-channel", o.pose_channel, "mapping-only pose source: SLAM_POSE, TRUE_POSE or auto");
   app.add_option("--save-map", o.save_map, "live: save the map here on exit");
+  app.add_option("--state-dir", o.state_dir,
+                 "live: checkpoint map and pose here (atomically) and resume from it after a restart (kill -9)");
+  app.add_option("--checkpoint-period", o.checkpoint_period, "live: seconds between checkpoints")
+      ->check(CLI::Range(0.1, 3600.0));
   app.add_option("--relocalization-output", o.relocalization_file, "text file for the relocalized pose");
   app.add_flag("--continue-in-slam", o.continue_in_slam, "after relocalization switch to full SLAM (default: localization)");
   app.add_option("--particles-every", o.particles_every, "replay: keep the particles every n-th update (particles.txt)");

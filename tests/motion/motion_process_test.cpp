@@ -81,7 +81,9 @@ TEST(MotionProcess, ControllerContract) {
     // The rate is a figure, asserted only as a benchmark (a loaded machine may be slow).
     const double secs = static_cast<double>(cmd_times.back() - cmd_times[cmd_times.size() - 21]) * 1e-6;
     std::printf("[ figures ] MBOT_VEL_CMD at %.1f Hz\n", 20.0 / secs);
-    if (botlab::testing::assert_rates()) EXPECT_GE(20.0 / secs, 20.0) << "MBOT_VEL_CMD rate";
+    if (botlab::testing::assert_rates()) {
+      EXPECT_GE(20.0 / secs, 20.0) << "MBOT_VEL_CMD rate";
+    }
     EXPECT_EQ(cmds.back().vx, 0.0f) << "no path: zero command";
   }
   // A path: acknowledged with its creation time, then the robot is driven along it.

@@ -123,7 +123,9 @@ TEST(RealtimeSim, EmulatedPicoOnPtyAndLidarOnLcm) {
   const double frame_rate = static_cast<double>(host.frames - frames_at_start) / seconds;
   std::printf("[ figures ] %.0f telemetry frames/s (7 per tick at 220 Hz: 1540)\n", frame_rate);
   EXPECT_GT(host.frames, frames_at_start);
-  if (botlab::testing::assert_rates()) EXPECT_GT(frame_rate, 0.8 * 7 * 220);
+  if (botlab::testing::assert_rates()) {
+    EXPECT_GT(frame_rate, 0.8 * 7 * 220);
+  }
   EXPECT_GT(host.odometry.x, 0.15);
   EXPECT_LT(host.odometry.x, 0.4);
   {

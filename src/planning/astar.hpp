@@ -73,6 +73,8 @@ class AStarPlanner {
 
   /// Is the cell valid for the robot (in bounds and farther than min_distance_to_obstacle)?
   bool is_valid_cell(int x, int y) const;
+  /// One byte per map cell (row-major, as OccupancyGrid::index): 1 where is_valid_cell holds.
+  const std::vector<uint8_t>& valid_cells() const { return valid_; }
   /// Is every cell crossed by the straight segments of `path` valid? (for re-planning on map change;
   /// the first pose is skipped up to the first valid cell so a robot slightly off the path passes)
   bool is_path_valid(const std::vector<Pose2D>& path) const;

@@ -27,3 +27,4 @@ botlab_add_benchmark(planning_bench SOURCES planning_bench.cpp DEPS botlab_plann
 add_test(NAME astar_test_reports_missing_data COMMAND astar_test --data-dir ${CMAKE_CURRENT_BINARY_DIR}/no-such-dir)
 set_tests_properties(astar_test_reports_missing_data PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "astar_test: .*no-such-dir/convex.map: cannot open")
+botlab_add_benchmark(frontier_bench SOURCES frontier_bench.cpp DEPS botlab_planning ARGS --benchmark_min_time=0.2)

@@ -1,6 +1,6 @@
 # Planning: obstacle distance grid, A* (botlab and Moving AI modes), frontiers, exploration.
 botlab_library(botlab_planning
-  SOURCES obstacle_distance_grid.cpp grid_search.cpp astar.cpp astar_cases.cpp movingai.cpp frontiers.cpp exploration.cpp
+  SOURCES obstacle_distance_grid.cpp grid_search.cpp astar.cpp astar_cases.cpp movingai.cpp jump_point_search.cpp frontiers.cpp exploration.cpp
   PUBLIC_DEPS botlab_common)
 
 botlab_executable(astar_test SOURCES apps/astar_test_main.cpp DEPS botlab_planning)

@@ -195,13 +195,26 @@ bool is_optimal(const MovingAiProblem& p, const MovingAiSolution& s, double* rel
   return err <= unit * (1.0 + 1e-9);
 }
 
-MovingAiSolver::MovingAiSolver(const MovingAiMap& map) : width_(map.width), height_(map.height) {
-  search_.set_grid(map.width, map.height, map.passable, nullptr);
+MovingAiSolver::MovingAiSolver(const MovingAiMap& map, MovingAiAlgorithm algorithm)
+    : width_(map.width), height_(map.height), algorithm_(algorithm) {
+  if (algorithm_ == MovingAiAlgorithm::kJumpPoint) {
+    jps_.set_grid(map.width, map.height, map.passable);
+  } else {
+    search_.set_grid(map.width, map.height, map.passable, nullptr);
+  }
 }
 
 MovingAiSolution MovingAiSolver::solve(int start_x, int start_y, int goal_x, int goal_y) {
   MovingAiSolution s;
   const auto t_start = std::chrono::steady_clock::now();
+  if (algorithm_ == MovingAiAlgorithm::kJumpPoint) {
+    const JumpPointResult r = jps_.search(start_x, start_y, goal_x, goal_y);
+    s.micros = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_start).count();
+    s.found = r.found;
+    s.length = r.length;
+    s.expansions = r.expansions;
+    return s;
+  }
   GridSearchResult r = search_.search(start_x, start_y, goal_x, goal_y, Heuristic::kOctile);
   const auto t_end = std::chrono::steady_clock::now();
   s.micros = std::chrono::duration<double, std::micro>(t_end - t_start).count();

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planning/grid_search.hpp"
+#include "planning/jump_point_search.hpp"
 
 namespace botlab::planning {
 
@@ -54,18 +55,23 @@ struct MovingAiSolution {
   double micros = 0.0;
 };
 
-/// Solves problems on one map with the benchmark rules (octile heuristic). Problems whose
-/// start or goal is outside the map or blocked come out "not found".
+enum class MovingAiAlgorithm { kAStar, kJumpPoint };
+
+/// Solves problems on one map with the benchmark rules: A* with the octile heuristic, or jump
+/// point search (same lengths, fewer expansions). Problems whose start or goal is outside the map
+/// or blocked come out "not found".
 class MovingAiSolver {
  public:
-  explicit MovingAiSolver(const MovingAiMap& map);
+  explicit MovingAiSolver(const MovingAiMap& map, MovingAiAlgorithm algorithm = MovingAiAlgorithm::kAStar);
   MovingAiSolution solve(int start_x, int start_y, int goal_x, int goal_y);
   /// Throws MovingAiError if the problem's map size disagrees with the map.
   MovingAiSolution solve(const MovingAiProblem& problem);
 
  private:
   int width_, height_;
+  MovingAiAlgorithm algorithm_;
   GridSearch search_;
+  JumpPointSearch jps_;
 };
 
 }  // namespace botlab::planning

@@ -1,5 +1,5 @@
 botlab_add_test(planning_test
-  SOURCES distance_grid_test.cpp astar_test.cpp frontiers_test.cpp exploration_test.cpp
+  SOURCES distance_grid_test.cpp astar_test.cpp frontiers_test.cpp exploration_test.cpp jump_point_search_test.cpp
   DEPS botlab_planning botlab_viz
   LABEL unit)
 botlab_add_test(movingai_test SOURCES movingai_test.cpp DEPS botlab_planning LABEL unit)

@@ -40,12 +40,12 @@ std::vector<Scenario> scenarios(bool large) {
   return out;
 }
 
-void expect_all_optimal(const std::vector<Scenario>& list) {
+void expect_all_optimal(const std::vector<Scenario>& list, MovingAiAlgorithm algorithm = MovingAiAlgorithm::kAStar) {
   for (const Scenario& s : list) {
     const MovingAiMap map = load_movingai_map(s.map);
     const std::vector<MovingAiProblem> problems = load_movingai_scenario(s.scen);
     ASSERT_FALSE(problems.empty()) << s.scen;
-    MovingAiSolver solver(map);
+    MovingAiSolver solver(map, algorithm);
     int optimal = 0;
     for (const MovingAiProblem& p : problems) {
       const MovingAiSolution sol = solver.solve(p);
@@ -66,6 +66,12 @@ TEST(MovingAi, AllSmallAndMediumScenariosAreOptimal) {
   const auto list = scenarios(false);
   EXPECT_EQ(list.size(), 7u);
   expect_all_optimal(list);
+}
+
+TEST(MovingAi, JumpPointSearchIsOptimalOnAllSmallAndMediumScenarios) {
+  const auto list = scenarios(false);
+  EXPECT_EQ(list.size(), 7u);
+  expect_all_optimal(list, MovingAiAlgorithm::kJumpPoint);
 }
 
 TEST(MovingAi, MalformedMapsAreClearErrors) {
@@ -144,5 +150,11 @@ TEST(MovingAiLarge, AcrosstheCapeIsOptimal) {
   const auto list = scenarios(true);
   ASSERT_EQ(list.size(), 1u);
   expect_all_optimal(list);
+}
+
+TEST(MovingAiLarge, AcrosstheCapeIsOptimalWithJumpPointSearch) {
+  const auto list = scenarios(true);
+  ASSERT_EQ(list.size(), 1u);
+  expect_all_optimal(list, MovingAiAlgorithm::kJumpPoint);
 }
 #endif

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   app.add_option("--map", map_path, "Moving AI .map file")->required();
   app.add_option("--scen", scen_path, "Moving AI .scen file")->required();
   app.add_flag("-q,--quiet", quiet, "print only the summary");
+  bool jps = false;
+  app.add_flag("--jps", jps, "jump point search instead of A* (same optimal lengths)");
   app.add_option("--repeat", repeat, "solve every problem this many times (timing: the fastest)")
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
@@ -32,7 +34,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "astar_bench: %s\n", e.what());
     return 2;
   }
-  MovingAiSolver solver(map);
+  MovingAiSolver solver(map, jps ? MovingAiAlgorithm::kJumpPoint : MovingAiAlgorithm::kAStar);
   int optimal = 0, wrong = 0;
   int64_t expansions = 0;
   double micros = 0.0, worst_rel = 0.0;

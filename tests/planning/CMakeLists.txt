@@ -1,5 +1,5 @@
 botlab_add_test(planning_test
-  SOURCES distance_grid_test.cpp astar_test.cpp frontiers_test.cpp exploration_test.cpp
+  SOURCES distance_grid_test.cpp astar_test.cpp frontiers_test.cpp exploration_test.cpp jump_point_search_test.cpp
   DEPS botlab_planning botlab_viz botlab_sim_world
   LABEL unit)
 botlab_add_test(movingai_test SOURCES movingai_test.cpp DEPS botlab_planning LABEL unit)
@@ -27,3 +27,4 @@ botlab_add_benchmark(planning_bench SOURCES planning_bench.cpp DEPS botlab_plann
 add_test(NAME astar_test_reports_missing_data COMMAND astar_test --data-dir ${CMAKE_CURRENT_BINARY_DIR}/no-such-dir)
 set_tests_properties(astar_test_reports_missing_data PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "astar_test: .*no-such-dir/convex.map: cannot open")
+botlab_add_benchmark(frontier_bench SOURCES frontier_bench.cpp DEPS botlab_planning ARGS --benchmark_min_time=0.2)

@@ -13,6 +13,7 @@ option(BOTLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(BOTLAB_BUILD_TESTS "Build the tests and benchmarks" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(BotlabOptions)    # warnings, sanitizers: botlab_target_defaults()
 include(BotlabDependencies)
 include(BotlabLcmTypes)   # botlab_lcmtypes target (generated C++ and Python)
@@ -30,6 +31,8 @@ add_subdirectory(src/motion)
 add_subdirectory(src/vision)
 add_subdirectory(sim)
 add_subdirectory(src/logtools)
+add_subdirectory(src/rplidar)
+add_subdirectory(robot)   # install: data, systemd units, udev rules
 
 if(BOTLAB_BUILD_TESTS)
   enable_testing()

@@ -28,11 +28,12 @@ function(botlab_library name)
   botlab_target_defaults(${name})
 endfunction()
 
-# botlab_executable(NAME SOURCES... DEPS ...): a thin main wired to libraries.
+# botlab_executable(NAME SOURCES... DEPS ...): a thin main wired to libraries, installed to bin/.
 function(botlab_executable name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
   botlab_target_defaults(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()

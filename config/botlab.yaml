@@ -237,3 +237,16 @@ slam:
   lidar_offset_yaw: 0
   map_publish_period: 1
   max_odometry_gap: 1
+
+# rplidar_driver: the SLAMTEC RPLidar A1 on /dev/rplidar -> LIDAR (src/rplidar/assembler.hpp).
+rplidar:
+  keep_every: 1
+  order: time
+  angle_offset: 0
+  min_nodes: 30
+  max_nodes: 8192
+  response_timeout_s: 1
+  no_data_timeout_s: 2
+  reconnect_interval_s: 1
+  reset_wait_s: 2
+  motor_control: true

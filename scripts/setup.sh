@@ -23,6 +23,7 @@ PACKAGES=(
   libeigen3-dev libopencv-dev liburdfdom-dev
   libgtest-dev libbenchmark-dev
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
+  systemd  # systemd-analyze: the install test verifies the units
 )
 
 missing=()

@@ -10,7 +10,8 @@ botlab_executable(sim_world_tool SOURCES apps/world_tool_main.cpp DEPS botlab_si
 
 botlab_library(botlab_sim
   SOURCES robot.cpp sim_core.cpp offline.cpp firmware_robot.cpp scenarios.cpp square_figures.cpp pty.cpp
-  PUBLIC_DEPS botlab_sim_world botlab_motion botlab_firmware botlab_plant botlab_firmware_host
+          rplidar_emulator.cpp
+  PUBLIC_DEPS botlab_sim_world botlab_motion botlab_firmware botlab_plant botlab_firmware_host botlab_rplidar
   PRIVATE_DEPS botlab_viz
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
 

@@ -44,7 +44,9 @@ StepOutput SimCore::step() {
     after.pose = held;
   }
   const PoseAt pose_at = [&before, &after](int64_t t) { return interpolate(before, after, t); };
-  out.scans = lidar_.advance(t1, pose_at, world_);
+  if (lidar_enabled_) out.scans = lidar_.advance(t1, pose_at, world_);
+  out.from = before;
+  out.to = after;
   if (t1 >= next_true_pose_) {
     out.true_pose = to_lcm(after.pose, t1);
     next_true_pose_ += static_cast<int64_t>(std::llround(1e6 / params_.true_pose_hz));

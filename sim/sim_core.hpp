@@ -21,6 +21,7 @@ namespace botlab::sim {
 struct StepOutput {
   std::vector<mbot_lcm_msgs::lidar_t> scans;     // completed this step
   std::optional<mbot_lcm_msgs::pose2D_t> true_pose;  // when a TRUE_POSE is due
+  StampedPose from, to;  // the true pose at the step's start and end (for sensors outside the core)
 };
 
 class SimCore {
@@ -42,6 +43,8 @@ class SimCore {
   /// Steps in which the robot's footprint would have entered a wall (the robot is held back).
   int64_t collisions() const { return collisions_; }
   const LidarSim& lidar() const { return lidar_; }
+  /// Off: no scans (another lidar model, such as the emulated RPLidar on a pty, takes over).
+  void set_lidar_enabled(bool enabled) { lidar_enabled_ = enabled; }
 
  private:
   int64_t time_of(int64_t k) const;
@@ -53,6 +56,7 @@ class SimCore {
   int64_t step_ = 0;
   int64_t collisions_ = 0;
   int64_t next_true_pose_ = 0;
+  bool lidar_enabled_ = true;
 };
 
 }  // namespace botlab::sim

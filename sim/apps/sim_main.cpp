@@ -3,6 +3,8 @@
 // mbot_lcm_serial opens as its --device; the simulator itself publishes what the robot's other
 // drivers would: LIDAR (the RPLidar A1 model) and TRUE_POSE. Processes above the bridge cannot
 // tell it from the robot. The same SimCore runs the offline mode (make_logs).
+// --lidar-pty PATH: the RPLidar A1 is emulated on a second pty instead (sim/rplidar_emulator.hpp),
+// so the real rplidar_driver publishes LIDAR, as on the robot.
 #include <atomic>
 #include <csignal>
 #include <spdlog/spdlog.h>
@@ -18,6 +20,7 @@
 #include "firmware/protocol/firmware_link.hpp"
 #include "sim/firmware_robot.hpp"
 #include "sim/pty.hpp"
+#include "sim/rplidar_emulator.hpp"
 #include "sim/sim_core.hpp"
 #include "sim/sim_params.hpp"
 
@@ -31,7 +34,14 @@ int main(int argc, char** argv) {
   CLI::App app{"mbot_sim: real-time simulated MBot (emulated Pico on a pty, LIDAR and TRUE_POSE on LCM)"};
   std::string url, link_path;
   double duration_s = 0.0;
+  std::string lidar_link;
+  sim::RplidarEmulatorParams rplidar_params;
   add_lcm_url_option(app, url);
+  app.add_option("--lidar-pty", lidar_link,
+                 "emulate the RPLidar A1 on a second pty, symlinked here (rplidar_driver --device PATH); "
+                 "the simulator then publishes no LIDAR itself");
+  app.add_option("--lidar-pty-sample-rate", rplidar_params.sample_rate,
+                 "samples per second of the emulated A1 (default 2000, its standard scan)");
   app.add_option("--pty-link", link_path, "also make this path a symlink to the Pico's pty (e.g. /tmp/mbot_lcm)");
   app.add_option("--duration", duration_s, "stop after this many simulated seconds (0 = until SIGINT/SIGTERM)");
   sim::SimParams sim_params;
@@ -64,6 +74,15 @@ int main(int argc, char** argv) {
                       model.footprint_radius);
     sim::PseudoTerminal pty(link_path);
     fmt::print("mbot_sim: Pico on {}{}\n", pty.slave_path(), link_path.empty() ? "" : " (" + link_path + ")");
+    std::unique_ptr<sim::PseudoTerminal> lidar_pty;
+    std::unique_ptr<sim::RplidarEmulator> rplidar;
+    if (!lidar_link.empty()) {
+      lidar_pty = std::make_unique<sim::PseudoTerminal>(lidar_link);
+      rplidar = std::make_unique<sim::RplidarEmulator>(lidar_params, rplidar_params, model.lidar_mount,
+                                                       sim_params.start_utime);
+      core.set_lidar_enabled(false);
+      fmt::print("mbot_sim: RPLidar A1 on {} ({})\n", lidar_pty->slave_path(), lidar_link);
+    }
     std::fflush(stdout);
 
     const int64_t mono_start = monotonic_us();
@@ -84,6 +103,12 @@ int main(int argc, char** argv) {
       const std::size_t n = link.encode_telemetry(tx, sizeof tx);
       if (n > 0) pty.write_all(tx, n);
       for (const auto& scan : out.scans) bus.publish(channels::kLidar, scan);
+      if (rplidar) {
+        for (std::size_t m; (m = lidar_pty->read_some(rx, sizeof rx)) > 0;) rplidar->receive(rx, m);
+        rplidar->advance(core.now(), [&out](int64_t t) { return interpolate(out.from, out.to, t); }, core.world());
+        if (!rplidar->output().empty()) lidar_pty->write_all(rplidar->output().data(), rplidar->output().size());
+        rplidar->output().clear();
+      }
       if (out.true_pose) bus.publish(channels::kTruePose, *out.true_pose);
     }
     const auto& d = link.decoder_stats();
@@ -91,6 +116,11 @@ int main(int argc, char** argv) {
                  "{} garbage bytes; to host: {} bytes dropped (no reader)",
                  static_cast<double>(core.now() - sim_params.start_utime) * 1e-6, late_steps, core.collisions(),
                  d.frames_ok, d.frames_dropped(), d.bytes_discarded, pty.bytes_dropped());
+    if (rplidar) {
+      spdlog::info("mbot_sim: RPLidar: {} requests, {} scans started, {} resets, {} nodes sent, {} bytes dropped (no reader)",
+                   rplidar->stats().requests, rplidar->stats().scans_started, rplidar->stats().resets,
+                   rplidar->stats().nodes_sent, lidar_pty->bytes_dropped());
+    }
   } catch (const std::exception& e) {
     spdlog::error("mbot_sim: {}", e.what());
     return 1;

@@ -10,3 +10,4 @@ set_tests_properties(config_accepted_by_rplidar_driver PROPERTIES LABELS unit)
 botlab_add_test(robot_install_test SOURCES robot_install_test.cpp LABEL integration TIMEOUT 120)
 target_compile_definitions(robot_install_test PRIVATE BOTLAB_BUILD_DIR="${PROJECT_BINARY_DIR}"
                                                 BOTLAB_CMAKE_COMMAND="${CMAKE_COMMAND}")
+botlab_add_test(rplidar_emulator_test SOURCES rplidar_emulator_test.cpp DEPS botlab_sim LABEL unit)

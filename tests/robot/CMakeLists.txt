@@ -11,3 +11,6 @@ botlab_add_test(robot_install_test SOURCES robot_install_test.cpp LABEL integrat
 target_compile_definitions(robot_install_test PRIVATE BOTLAB_BUILD_DIR="${PROJECT_BINARY_DIR}"
                                                 BOTLAB_CMAKE_COMMAND="${CMAKE_COMMAND}")
 botlab_add_test(rplidar_emulator_test SOURCES rplidar_emulator_test.cpp DEPS botlab_sim LABEL unit)
+# Real time, about 55 s: runs alone (SERIAL).
+botlab_add_test(rplidar_end_to_end_test SOURCES rplidar_end_to_end_test.cpp DEPS botlab_common LABEL integration
+  TIMEOUT 150 SERIAL)

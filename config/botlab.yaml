@@ -255,3 +255,16 @@ slam:
     max_position: 10000
     max_speed: 5
     max_turn_rate: 30
+
+# rplidar_driver: the SLAMTEC RPLidar A1 on /dev/rplidar -> LIDAR (src/rplidar/assembler.hpp).
+rplidar:
+  keep_every: 1
+  order: time
+  angle_offset: 0
+  min_nodes: 30
+  max_nodes: 8192
+  response_timeout_s: 1
+  no_data_timeout_s: 2
+  reconnect_interval_s: 1
+  reset_wait_s: 2
+  motor_control: true

@@ -25,6 +25,7 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   shellcheck
+  systemd  # systemd-analyze: the install test verifies the units
 )
 
 missing=()

@@ -1,5 +1,5 @@
 #pragma once
-// The Pico <-> host serial frame (REFERENCE.md §3), portable (no heap, fixed buffers):
+// The Pico <-> host serial frame (docs/protocol.md §3), portable (no heap, fixed buffers):
 //   0xFF | 0xFE | len lo | len hi | cksum(len) | topic lo | topic hi | payload[len] | cksum(topic, payload)
 // checksum = 255 - (sum of the covered bytes mod 256).
 //
@@ -56,7 +56,7 @@ struct DecoderStats {
 
 class FrameDecoder {
  public:
-  /// Checks each topic's payload length; the default accepts the REFERENCE.md topic table.
+  /// Checks each topic's payload length; the default accepts the docs/protocol.md topic table.
   /// expected_length(topic) returns the payload size, or -1 for an unknown topic.
   using LengthFn = int (*)(uint16_t topic);
   explicit FrameDecoder(LengthFn expected_length = nullptr);

@@ -1,6 +1,6 @@
 #pragma once
 // Payload packing of each topic's message: the mbot_lcm_msgs fields in declaration order,
-// little-endian, no padding (REFERENCE.md §3) -- not the LCM encoding.
+// little-endian, no padding (docs/protocol.md §3) -- not the LCM encoding.
 //   pack(msg, out)            writes PayloadSize<Msg> bytes
 //   unpack(data, size, msg)   false (msg untouched) unless size == PayloadSize<Msg>
 //   encode_message_frame(...) a whole frame for a topic

@@ -1,5 +1,5 @@
 #pragma once
-// The Pico <-> host topic table (REFERENCE.md §3).
+// The Pico <-> host topic table (docs/protocol.md §3).
 #include <cstddef>
 #include <cstdint>
 

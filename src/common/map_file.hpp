@@ -1,5 +1,5 @@
 #pragma once
-// The .map file format (REFERENCE.md §5) and conversion to and from occupancy_grid_t.
+// The .map file format (docs/protocol.md §5) and conversion to and from occupancy_grid_t.
 // Header "origin_x origin_y width height meters_per_cell", then height rows of width int8
 // log-odds values, row y = 0 first, x fastest.
 #include <stdexcept>

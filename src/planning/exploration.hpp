@@ -1,5 +1,5 @@
 #pragma once
-// Frontier exploration as a state machine (report II.E.1, REFERENCE.md §5), without I/O: the
+// Frontier exploration as a state machine (report II.E.1, docs/protocol.md §5), without I/O: the
 // process feeds it the latest map, pose and path confirmations and publishes what it returns.
 //
 // INITIALIZING until the first map (with free cells around the robot) and pose (the first pose

@@ -1,4 +1,4 @@
-// mbot_slam: particle-filter SLAM as an LCM process (REFERENCE.md §5 flags and modes), or, with
+// mbot_slam: particle-filter SLAM as an LCM process (docs/protocol.md §5 flags and modes), or, with
 // --replay LOG, deterministic offline processing of an LCM log as fast as the machine allows.
 #include <mbot_lcm_msgs/mbot_slam_reset_t.hpp>
 #include <mbot_lcm_msgs/occupancy_grid_t.hpp>

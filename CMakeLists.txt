@@ -30,6 +30,7 @@ add_subdirectory(src/motion)
 add_subdirectory(src/vision)
 add_subdirectory(sim)
 add_subdirectory(src/logtools)
+add_subdirectory(src/viewer)
 
 if(BOTLAB_BUILD_TESTS)
   enable_testing()

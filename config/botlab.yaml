@@ -237,3 +237,11 @@ slam:
   lidar_offset_yaw: 0
   map_publish_period: 1
   max_odometry_gap: 1
+
+# Live web viewer and MBot Bridge server (src/viewer/viewer_params.hpp, botlab_viewer).
+viewer:
+  port: 5005
+  address: 0.0.0.0
+  deadman_timeout_s: 0.5
+  tile_size: 32
+  max_client_buffer_kb: 8192

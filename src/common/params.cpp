@@ -144,7 +144,7 @@ std::string to_string(const Field& field) {
 
 const std::vector<std::string>& known_modules() {
   static const std::vector<std::string> modules = {"slam",  "planning", "exploration", "motion", "firmware",
-                                                   "sim",   "lidar",    "serial",      "vision", "eval"};
+                                                   "sim",   "lidar",    "serial",      "vision", "eval", "viewer"};
   return modules;
 }
 

@@ -116,7 +116,6 @@ int main(int argc, char** argv) {
     options.hostname = hostname();
     viewer::BridgeHub hub(output, options);
     hub_ptr = &hub;
-    server.listen(params.address, static_cast<uint16_t>(params.port));
 
     // LCM arrives on its own thread. Only the newest message per channel waits for the server
     // thread, so a burst the server cannot keep up with is coalesced, not queued without bound.
@@ -152,7 +151,17 @@ int main(int argc, char** argv) {
         }
       }
     });
+    struct Joiner {  // stops the LCM thread on every way out, before the server goes
+      std::atomic<bool>& stop;
+      std::thread& thread;
+      ~Joiner() {
+        stop = true;
+        if (thread.joinable()) thread.join();
+      }
+    } joiner{lcm_stop, lcm_thread};
 
+    // Listen only once LCM is subscribed: a client that can connect also sees what is published.
+    server.listen(params.address, static_cast<uint16_t>(params.port));
     int64_t last_status = monotonic_us();
     server.every(50, [&] {
       hub.tick(monotonic_us());
@@ -170,8 +179,6 @@ int main(int argc, char** argv) {
     spdlog::info("botlab_viewer: http://{}:{}/ (MBot Bridge WebSocket on the same port)",
                  params.address == "0.0.0.0" ? hostname() : params.address, server.port());
     server.run();
-    lcm_stop = true;
-    lcm_thread.join();
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

@@ -23,6 +23,7 @@ PACKAGES=(
   libeigen3-dev libopencv-dev liburdfdom-dev
   libgtest-dev libbenchmark-dev
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
+  libwebsocketpp-dev libasio-dev zlib1g-dev chromium python3-websockets
 )
 
 missing=()

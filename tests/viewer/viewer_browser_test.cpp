@@ -8,6 +8,7 @@
 #include <mbot_lcm_msgs/twist2D_t.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 
@@ -146,6 +147,7 @@ TEST_F(ViewerPage, RendersTheMapOfAReplayedLog) {
   const cv::Mat img = screenshot();
   ASSERT_FALSE(img.empty());
   ASSERT_EQ(img.cols, kWidth);
+  if (const char* keep = std::getenv("BOTLAB_VIEWER_SCREENSHOT")) cv::imwrite(keep, img);  // for the README
   // Share of the points whose pixel passes `test` (given the lowest and highest channel).
   auto fraction = [&](const std::vector<std::pair<double, double>>& world, const std::function<bool(int, int)>& test) {
     int good = 0, seen = 0;

@@ -41,6 +41,29 @@ std::string publish_vel(double vx) {
       .dump();
 }
 
+// One HTTP/1.0 GET on a raw socket: the status line and headers, then the body.
+std::string http_get(int port, const std::string& path) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) return "";
+  timeval tv{10, 0};
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof(tv));
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<uint16_t>(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  std::string out;
+  if (connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0) {
+    const std::string req = "GET " + path + " HTTP/1.0\r\nHost: localhost\r\n\r\n";
+    if (send(fd, req.data(), req.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(req.size())) {
+      char buf[8192];
+      ssize_t n;
+      while ((n = recv(fd, buf, sizeof(buf), 0)) > 0) out.append(buf, static_cast<size_t>(n));
+    }
+  }
+  close(fd);
+  return out;
+}
+
 mbot_lcm_msgs::lidar_t scan(int n) {
   mbot_lcm_msgs::lidar_t s{};
   s.utime = 77;
@@ -55,9 +78,17 @@ mbot_lcm_msgs::lidar_t scan(int n) {
 }
 }  // namespace
 
-TEST(ViewerServer, ServesThePageAndItsScripts) {
+TEST(ViewerServer, ServesThePageAndItsScriptsAndManyClients) {
   ViewerRig rig(0);
   ASSERT_TRUE(rig.up()) << rig.log();
+  const std::string page = http_get(rig.port(), "/");
+  EXPECT_EQ(page.rfind("HTTP/1.1 200", 0), 0u) << page.substr(0, 200);
+  EXPECT_NE(page.find("<canvas"), std::string::npos);
+  const std::string script = http_get(rig.port(), "/viewer.js?v=1");
+  EXPECT_EQ(script.rfind("HTTP/1.1 200", 0), 0u);
+  EXPECT_NE(script.find("text/javascript"), std::string::npos);
+  EXPECT_EQ(http_get(rig.port(), "/nothing.js").rfind("HTTP/1.1 404", 0), 0u);
+  EXPECT_EQ(http_get(rig.port(), "/../CMakeLists.txt").rfind("HTTP/1.1 404", 0), 0u);  // stays in the web root
   WebSocketClient ws;  // also: many clients at once
   WebSocketClient ws2;
   ASSERT_TRUE(ws.connect("127.0.0.1", static_cast<uint16_t>(rig.port()), 10));
@@ -184,4 +215,65 @@ TEST(ViewerServer, BadRequestsGetErrorsAndTheServerGoesOn) {
   WebSocketClient::Frame f;
   ASSERT_TRUE(ws.receive(f, 10));
   EXPECT_EQ(json::parse(f.payload)["type"], 2);
+}
+
+TEST(ViewerServer, PythonClientOfTheProtocolRequestsSubscribesAndPublishes) {
+  // Debian's python3 with python3-websockets (scripts/setup.sh installs both).
+  const std::string python = "/usr/bin/python3";
+  ASSERT_EQ(std::system((python + " -c 'import websockets' 2>/dev/null").c_str()), 0)
+      << "python3-websockets is missing: run scripts/setup.sh";
+  ViewerRig rig(5);
+  ASSERT_TRUE(rig.up()) << rig.log();
+  VelLog vel;
+  vel.attach(rig.bus());
+  const std::string out = "/tmp/botlab_viewer_pyclient_" + std::to_string(getpid()) + ".txt";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDOUT_FILENO);
+      dup2(fd, STDERR_FILENO);
+    }
+    const std::string script = std::string(BOTLAB_REPO_DIR) + "/tests/viewer/bridge_client.py";
+    const std::string port = std::to_string(rig.port());
+    execl(python.c_str(), python.c_str(), script.c_str(), port.c_str(), "20", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ASSERT_GT(pid, 0);
+  mbot_lcm_msgs::pose2D_t pose{};
+  pose.utime = 9;
+  pose.x = 1.5f;
+  pose.y = 2.5f;
+  pose.theta = -1.0f;
+  int status = -1;
+  auto last = Clock::now() - std::chrono::seconds(1);
+  const bool exited = rig.pump_until(
+      [&] {
+        int st = 0;
+        if (waitpid(pid, &st, WNOHANG) != pid) return false;
+        status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+        return true;
+      },
+      40, [&] {
+        if (Clock::now() - last < std::chrono::milliseconds(50)) return;
+        last = Clock::now();
+        rig.bus().publish("SLAM_POSE", pose);
+        rig.bus().publish("LIDAR", scan(30));
+      });
+  if (!exited) {
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+  }
+  std::ifstream in(out);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::remove(out.c_str());
+  ASSERT_TRUE(exited) << "the client did not finish: " << text;
+  ASSERT_EQ(status, 0) << text;
+  const json seen = json::parse(text.substr(0, text.find('\n')), nullptr, false);
+  ASSERT_FALSE(seen.is_discarded()) << text;
+  EXPECT_FLOAT_EQ(seen["pose"][0].get<float>(), 1.5f);
+  EXPECT_FLOAT_EQ(seen["pose_bytes_x"].get<float>(), 1.5f);
+  EXPECT_EQ(seen["lidar_rays"], 30);
+  EXPECT_TRUE(rig.pump_until([&] { return vel.has([](const auto& t) { return std::abs(t.vx - 0.321f) < 1e-6f; }); }, 10))
+      << "the client's MBOT_VEL_CMD did not reach LCM";
 }

@@ -202,13 +202,18 @@
     state.dirty = true;
   }
 
-  // The pose to draw the robot, its scan and its particles at: SLAM, else truth, else odometry.
-  function bestPose() {
+  // The pose to draw the robot and its scan at: SLAM, else truth, else odometry (the freshest
+  // of them within 3 s, else whichever there is).
+  function bestSource() {
     const now = performance.now();
     for (const ch of ["SLAM_POSE", "TRUE_POSE", "MBOT_ODOMETRY"]) {
-      if (state.poses[ch] && now - state.poseTime[ch] < 3000) return state.poses[ch];
+      if (state.poses[ch] && now - state.poseTime[ch] < 3000) return ch;
     }
-    return state.poses.SLAM_POSE || state.poses.TRUE_POSE || state.poses.MBOT_ODOMETRY;
+    return ["SLAM_POSE", "TRUE_POSE", "MBOT_ODOMETRY"].find((ch) => state.poses[ch]) || null;
+  }
+  function bestPose() {
+    const ch = bestSource();
+    return ch ? state.poses[ch] : null;
   }
 
   // ---- drawing ----------------------------------------------------------------------------------
@@ -274,7 +279,7 @@
       if (p && p !== pose) robot(p, COLORS[ch], false);
     }
     if (pose) {
-      robot(pose, COLORS.SLAM_POSE, true);
+      robot(pose, COLORS[bestSource()], true);
       state.drawn.robot = { x: pose.x, y: pose.y, theta: pose.theta };
     }
     scaleBar(w, h);

@@ -35,6 +35,7 @@ add_subdirectory(sim)
 add_subdirectory(src/logtools)
 add_subdirectory(src/rplidar)
 add_subdirectory(robot)   # install: data, systemd units, udev rules
+add_subdirectory(src/viewer)
 
 if(BOTLAB_BUILD_TESTS)
   enable_testing()

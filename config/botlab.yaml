@@ -268,3 +268,11 @@ rplidar:
   reconnect_interval_s: 1
   reset_wait_s: 2
   motor_control: true
+
+# Live web viewer and MBot Bridge server (src/viewer/viewer_params.hpp, botlab_viewer).
+viewer:
+  port: 5005
+  address: 0.0.0.0
+  deadman_timeout_s: 0.5
+  tile_size: 32
+  max_client_buffer_kb: 8192

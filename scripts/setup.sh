@@ -26,6 +26,7 @@ PACKAGES=(
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   shellcheck
   systemd  # systemd-analyze: the install test verifies the units
+  libwebsocketpp-dev libasio-dev zlib1g-dev chromium python3-websockets
 )
 
 missing=()

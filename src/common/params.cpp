@@ -159,7 +159,7 @@ std::string to_string(const Field& field) {
 
 const std::vector<std::string>& known_modules() {
   static const std::vector<std::string> modules = {"slam",  "planning", "exploration", "motion", "firmware",
-                                                   "sim",   "lidar",    "serial",      "vision", "eval", "rplidar"};
+                                                   "sim",   "lidar",    "serial",      "vision", "eval", "rplidar", "viewer"};
   return modules;
 }
 

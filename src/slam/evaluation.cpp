@@ -71,6 +71,43 @@ std::vector<StampedPose> align_first_pose(const std::vector<StampedPose>& trajec
   return trajectory;
 }
 
+std::vector<StampedPose> align_least_squares(const std::vector<StampedPose>& trajectory,
+                                             const std::vector<StampedPose>& reference, int64_t max_gap_us) {
+  std::vector<Point2> a, b;  // estimate, reference
+  for (const StampedPose& e : trajectory) {
+    Pose2D ref;
+    if (!reference_at(reference, e.utime, max_gap_us, ref)) continue;
+    a.push_back({e.pose.x, e.pose.y});
+    b.push_back({ref.x, ref.y});
+  }
+  if (a.empty()) return trajectory;
+  double ax = 0, ay = 0, bx = 0, by = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    ax += a[i].x;
+    ay += a[i].y;
+    bx += b[i].x;
+    by += b[i].y;
+  }
+  const double n = static_cast<double>(a.size());
+  ax /= n;
+  ay /= n;
+  bx /= n;
+  by /= n;
+  double sxx = 0, sxy = 0;  // sum of dot and cross products of the centred pairs
+  for (size_t i = 0; i < a.size(); ++i) {
+    const double px = a[i].x - ax, py = a[i].y - ay, qx = b[i].x - bx, qy = b[i].y - by;
+    sxx += px * qx + py * qy;
+    sxy += px * qy - py * qx;
+  }
+  const double rot = (a.size() > 1 && (sxx != 0.0 || sxy != 0.0)) ? std::atan2(sxy, sxx) : 0.0;
+  const double c = std::cos(rot), s = std::sin(rot);
+  const Pose2D correction{bx - (c * ax - s * ay), by - (s * ax + c * ay), rot};
+  std::vector<StampedPose> out;
+  out.reserve(trajectory.size());
+  for (const StampedPose& p : trajectory) out.push_back({p.utime, compose(correction, p.pose)});
+  return out;
+}
+
 std::vector<Relation> parse_relations(const std::string& text, int* malformed) {
   std::vector<Relation> out;
   std::istringstream in(text);

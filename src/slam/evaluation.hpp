@@ -39,6 +39,11 @@ PoseErrorReport pose_error(const std::vector<StampedPose>& estimate, const std::
 std::vector<StampedPose> align_first_pose(const std::vector<StampedPose>& trajectory,
                                           const std::vector<StampedPose>& reference, int64_t max_gap_us = 200'000);
 
+/// Moves `trajectory` rigidly (rotation + translation, no scale) to minimise the sum of squared
+/// position differences to the reference at the matched times (Horn/Umeyama in 2-D).
+std::vector<StampedPose> align_least_squares(const std::vector<StampedPose>& trajectory,
+                                             const std::vector<StampedPose>& reference, int64_t max_gap_us = 200'000);
+
 struct Relation {
   double t1 = 0.0, t2 = 0.0;  // s
   Pose2D delta;               // reference pose of t2 in the frame of t1

@@ -37,6 +37,22 @@ TEST(Evaluation, AlignFirstPoseRemovesAFrameOffset) {
   EXPECT_NEAR(pose_error(align_first_pose(est, ref), ref).translation.rms, 0.0, 1e-9);
 }
 
+TEST(Evaluation, AlignLeastSquaresFitsTheWholeTrajectory) {
+  // An L-shaped reference; the estimate is it in another frame, with its first pose off by 0.2 m.
+  std::vector<StampedPose> ref;
+  for (int i = 0; i <= 40; ++i) ref.push_back({i * 100'000, {i < 20 ? i * 0.1 : 2.0, i < 20 ? 0.0 : (i - 20) * 0.1, 0.0}});
+  const Pose2D frame{1.0, -2.0, 0.7};
+  std::vector<StampedPose> est;
+  for (const auto& p : ref) est.push_back({p.utime, compose(frame, p.pose)});
+  EXPECT_NEAR(pose_error(align_least_squares(est, ref), ref).translation.rms, 0.0, 1e-9);
+  est.front().pose.x += 0.2;
+  // One bad pose: the least-squares fit spreads it, aligning on it would shift everything.
+  const double ls = pose_error(align_least_squares(est, ref), ref).translation.rms;
+  const double first = pose_error(align_first_pose(est, ref), ref).translation.rms;
+  EXPECT_LT(ls, 0.2 / std::sqrt(41.0) + 1e-3);
+  EXPECT_LT(ls, first);
+}
+
 TEST(Evaluation, RelationErrorAndParsing) {
   int bad = 0;
   const auto rel = parse_relations("0.1 0.5 0.04 0 0 0 0 0\n# c\nbroken line\n0.1 0.9 0.08 0.0 0 0 0 0.1\n", &bad);

@@ -65,8 +65,10 @@ int main(int argc, char** argv) {
   app.add_option("--truth-map", truth_map_path, "ground-truth map (.map)");
   app.add_option("--particles", particles_path, "particles.txt from mbot_slam --particles-every (Fig. 5)");
   app.add_option("--output-dir", out_dir, "write eval.json and the pictures here");
-  app.add_option("--align", align, "first: move the estimate so its first matched pose equals the reference; none")
-      ->check(CLI::IsMember({"first", "none"}));
+  app.add_option("--align", align,
+                 "first: move the estimate so its first matched pose equals the reference; ls: rigid least-squares "
+                 "fit of the positions; none")
+      ->check(CLI::IsMember({"first", "ls", "none"}));
   app.add_option("--relation-tolerance", relation_tolerance, "a relation end matches an estimate within this time (s)");
   app.add_option("--max-gap", max_gap, "largest reference gap to interpolate across (s)");
   CLI11_PARSE(app, argc, argv);
@@ -87,9 +89,14 @@ int main(int argc, char** argv) {
     nlohmann::json j;
     j["estimate"] = estimate_path;
     j["estimate_malformed_lines"] = bad;
+    auto align_to_reference = [&](const std::vector<StampedPose>& traj) {
+      if (align == "first") return align_first_pose(traj, reference, gap);
+      if (align == "ls") return align_least_squares(traj, reference, gap);
+      return traj;
+    };
     auto evaluate = [&](const std::vector<StampedPose>& traj, const char* name) {
       nlohmann::json r;
-      const auto aligned = align == "first" ? align_first_pose(traj, reference, gap) : traj;
+      const auto aligned = align_to_reference(traj);
       const auto e = pose_error(aligned, reference, gap);
       r["translation_m"] = stats_json(e.translation);
       r["rotation_deg"] = stats_json(e.rotation, kDeg);
@@ -105,12 +112,12 @@ int main(int argc, char** argv) {
       auto [r, e] = evaluate(estimate_raw, "estimate");
       j["pose_error"] = r;
       est_err = e;
-      est_aligned = align == "first" ? align_first_pose(estimate_raw, reference, gap) : estimate_raw;
+      est_aligned = align_to_reference(estimate_raw);
       if (!odometry.empty()) {
         auto [ro, eo] = evaluate(odometry, "odometry");
         j["odometry_pose_error"] = ro;
         odo_err = eo;
-        odo_aligned = align_first_pose(odometry, reference, gap);
+        odo_aligned = align == "ls" ? align_least_squares(odometry, reference, gap) : align_first_pose(odometry, reference, gap);
       }
     }
     if (!relations_path.empty()) {

@@ -1,0 +1,48 @@
+// carmen_drift CORRECTED OUT.lcm [--seed N] [noise options]: a corrected CARMEN log (or the
+// Intel JSON subset) to an LCM log whose MBOT_ODOMETRY drifts (DriftModel) and whose TRUE_POSE
+// is the corrected pose, to measure SLAM against exact poses with bad odometry.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <numbers>
+
+#include "logtools/carmen.hpp"
+#include "logtools/odometry_drift.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"carmen_drift: a corrected CARMEN log to an LCM log with drifting odometry and TRUE_POSE"};
+  std::string in, out;
+  botlab::logtools::DriftModel model;
+  double heading_noise_deg = 2.5, heading_bias_deg = 0.25;
+  app.add_option("input", in, "corrected CARMEN log (.log/.clf/.gz) or Intel JSON (.json)")->required();
+  app.add_option("output", out, "LCM log to write")->required();
+  app.add_option("--seed", model.seed, "noise seed");
+  app.add_option("--translation-noise", model.translation_noise, "translation std dev per step, share of the step");
+  app.add_option("--scale-bias", model.scale_bias, "translation scale bias (share)");
+  app.add_option("--heading-noise", heading_noise_deg, "heading std dev per metre of a step (deg/m)");
+  app.add_option("--heading-bias", heading_bias_deg, "heading bias (deg/m)");
+  CLI11_PARSE(app, argc, argv);
+  model.heading_noise = heading_noise_deg * std::numbers::pi / 180.0;
+  model.heading_bias = heading_bias_deg * std::numbers::pi / 180.0;
+  try {
+    const auto truth = botlab::logtools::read_carmen_file(in);
+    if (truth.scans.empty()) {
+      std::fprintf(stderr, "carmen_drift: %s has no laser scans\n", in.c_str());
+      return 1;
+    }
+    auto log = truth;
+    std::vector<botlab::Pose2D> poses;
+    for (const auto& s : truth.scans) poses.push_back(s.pose);
+    const auto odom = botlab::logtools::drift_odometry(poses, model);
+    for (size_t i = 0; i < log.scans.size(); ++i) log.scans[i].odometry = odom[i];
+    log.odometry.clear();
+    const auto stats = botlab::logtools::write_lcm_log(log, &truth, out, false);
+    std::printf("%s: %lld LIDAR, %lld MBOT_ODOMETRY (drifting, seed %llu), %lld TRUE_POSE\n", out.c_str(),
+                static_cast<long long>(stats.lidar), static_cast<long long>(stats.odometry),
+                static_cast<unsigned long long>(model.seed), static_cast<long long>(stats.truth));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "carmen_drift: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

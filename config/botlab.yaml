@@ -232,6 +232,23 @@ slam:
     jitter_theta: 0.02
     min_updates: 5
     likelihood_scale: 0.01
+  scan_match:
+    odometry: false
+    proposal: false
+    window_xy: 0.3
+    window_theta: 0.35
+    sigma: 0.05
+    levels: 4
+    min_score: 0.3
+    refine_iterations: 10
+    min_information_ratio: 0.02
+    k1: 0.02
+    k2: 0.02
+    min_sigma_trans: 0.005
+    min_sigma_rot: 0.005
+    sigma_xy: 0.01
+    proposal_sigma_xy: 0.01
+    proposal_sigma_theta: 0.005
   lidar_offset_x: 0
   lidar_offset_y: 0
   lidar_offset_yaw: 0

@@ -49,6 +49,11 @@ class ParticleFilter {
   void resample(int count = 0);
   /// Moves every particle by the action model's last delta (eqs. 24-29).
   void predict(const ActionModel& action);
+  /// Applies `f` to every particle's pose (e.g. a scan-matching refinement).
+  template <class F>
+  void refine_each(F&& f) {
+    for (Particle& p : particles_) f(p.pose);
+  }
   /// Adds zero-mean Gaussian noise to every particle (roughening for global localization).
   void jitter(double sigma_xy, double sigma_theta);
   /// New weights from the sensor model's prepared scan, normalised (log-sum-exp). With

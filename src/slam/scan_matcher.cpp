@@ -200,6 +200,14 @@ void ScanMatcher::refine(const std::vector<Point2>& points, Pose2D& pose, ScanMa
   for (int k = 0; k < 9; ++k) out.information[k] = h[k] / n;
 }
 
+Pose2D ScanMatcher::refine_pose(const std::vector<Point2>& points, const Pose2D& pose) const {
+  if (points.empty() || grids_.empty()) return pose;
+  Pose2D refined = pose;
+  ScanMatchResult tmp;
+  refine(points, refined, tmp);
+  return score(points, refined) >= score(points, pose) ? refined : pose;
+}
+
 ScanMatchResult ScanMatcher::match(const std::vector<Point2>& points, const Pose2D& initial) {
   ScanMatchResult out;
   out.pose = initial;

@@ -63,6 +63,9 @@ class ScanMatcher {
 
   /// Matches points (m, robot frame) against the map around `initial` (robot pose, world).
   ScanMatchResult match(const std::vector<Point2>& points, const Pose2D& initial);
+  /// Gauss-Newton refinement of `pose` on the last match's local grid (no search); returns the
+  /// refined pose, or `pose` itself when that scores better.
+  Pose2D refine_pose(const std::vector<Point2>& points, const Pose2D& pose) const;
   /// Mean bilinear likelihood of the points at `pose` over the last match's local grid.
   double score(const std::vector<Point2>& points, const Pose2D& pose) const;
 

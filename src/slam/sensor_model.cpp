@@ -65,6 +65,11 @@ void SensorModel::prepare_scan(const LaserScan& scan, const StampedPose& prev, c
   }
 }
 
+void SensorModel::ray_ends(std::vector<Point2>& out) const {
+  out.resize(ex_.size());
+  for (size_t i = 0; i < ex_.size(); ++i) out[i] = {ex_[i] * meters_per_cell_, ey_[i] * meters_per_cell_};
+}
+
 template <class Lut>
 double SensorModel::sum_over_rays(const Pose2D& pose, const Lut& lut) const {
   const int w = field_.width(), h = field_.height();

@@ -36,6 +36,11 @@ class SensorModel {
   /// e.g. odometry) at the previous and current scan reference times.
   void prepare_scan(const LaserScan& scan, const StampedPose& prev, const StampedPose& cur);
   int num_rays() const { return static_cast<int>(ex_.size()); }
+  /// The prepared rays' end points in the robot frame (m), for the scan matcher.
+  void ray_ends(std::vector<Point2>& out) const;
+  double origin_x() const { return origin_x_; }
+  double origin_y() const { return origin_y_; }
+  double meters_per_cell() const { return meters_per_cell_; }
 
   /// Log-likelihood of the prepared scan from `pose` (eq. 31 in log space, times likelihood_scale).
   double log_likelihood(const Pose2D& pose) const;

@@ -126,12 +126,58 @@ struct RelocalizationParams {
   }
 };
 
+/// Correlative scan matching in full SLAM (ScanMatcher). Off by default; the CARMEN profile turns
+/// it on. `odometry`: the scan is matched against the map from the odometry-predicted pose and a
+/// good match replaces the odometry increment of the action model, with the noise below instead of
+/// the action section's. A degenerate match (corridor) keeps odometry along its weak direction.
+/// `proposal`: in addition, each particle's predicted pose is refined by Gauss-Newton on the same
+/// likelihood grid, then jittered by proposal_sigma_xy / proposal_sigma_theta (improved proposal).
+struct ScanMatchParams {
+  bool odometry = false;
+  bool proposal = false;
+  double window_xy = 0.3;         // m
+  double window_theta = 0.35;     // rad
+  double sigma = 0.05;            // m
+  int levels = 4;
+  double min_score = 0.3;
+  int refine_iterations = 10;
+  double min_information_ratio = 0.02;
+  double k1 = 0.02;               // action noise for a matched increment
+  double k2 = 0.02;
+  double min_sigma_trans = 0.005;
+  double min_sigma_rot = 0.005;
+  double sigma_xy = 0.01;
+  double proposal_sigma_xy = 0.01;
+  double proposal_sigma_theta = 0.005;
+
+  template <class V>
+  void visit(V& v) {
+    v("odometry", odometry, "full SLAM: scan-matched odometry for the action model");
+    v("proposal", proposal, "full SLAM: also refine each particle's predicted pose on the map (improved proposal)");
+    v("window_xy", window_xy, "search half-width in x and y around the predicted pose (m)");
+    v("window_theta", window_theta, "search half-width in heading (rad)");
+    v("sigma", sigma, "width of the matcher's likelihood around obstacles (m)");
+    v("levels", levels, "max-pooled resolution levels above the map's (coarsest 2^levels cells)");
+    v("min_score", min_score, "least mean likelihood (0..1) of a usable match");
+    v("refine_iterations", refine_iterations, "Gauss-Newton steps of the local refinement (0 = none)");
+    v("min_information_ratio", min_information_ratio, "smallest/largest position information below which a match is degenerate");
+    v("k1", k1, "rotational action noise for a scan-matched increment");
+    v("k2", k2, "translational action noise for a scan-matched increment");
+    v("min_sigma_trans", min_sigma_trans, "floor on the translation std dev of a scan-matched increment (m)");
+    v("min_sigma_rot", min_sigma_rot, "floor on the rotation std devs of a scan-matched increment (rad)");
+    v("sigma_xy", sigma_xy, "isotropic position noise of a scan-matched increment (m)");
+    v("proposal_sigma_xy", proposal_sigma_xy, "position jitter after the per-particle refinement (m)");
+    v("proposal_sigma_theta", proposal_sigma_theta, "heading jitter after the per-particle refinement (rad)");
+  }
+};
+
 struct SlamParams {
   MappingParams mapping;
   ActionModelParams action;
   SensorModelParams sensor;
   ParticleFilterParams filter;
   RelocalizationParams relocalization;
+  ScanMatchParams scan_match;
   double lidar_offset_x = 0.0;  // lidar frame in the robot frame (urdf: at the centre)
   double lidar_offset_y = 0.0;
   double lidar_offset_yaw = 0.0;
@@ -145,6 +191,7 @@ struct SlamParams {
     v.section("sensor", sensor);
     v.section("filter", filter);
     v.section("relocalization", relocalization);
+    v.section("scan_match", scan_match);
     v("lidar_offset_x", lidar_offset_x, "lidar x in the robot frame (m)");
     v("lidar_offset_y", lidar_offset_y, "lidar y in the robot frame (m)");
     v("lidar_offset_yaw", lidar_offset_yaw, "lidar yaw in the robot frame (rad)");

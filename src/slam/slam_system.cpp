@@ -76,6 +76,16 @@ void validate(const SlamParams& p) {
   if (!(r.sigma_scale >= 1.0) || !(r.converged_spread > 0.0) || !(r.converged_heading_spread > 0.0))
     fail("relocalization: sigma_scale >= 1 and positive convergence bounds");
   if (!(p.max_odometry_gap > 0.0)) fail("max_odometry_gap must be > 0");
+  const auto& sm = p.scan_match;
+  if (!(sm.window_xy >= 0.0) || !(sm.window_theta >= 0.0) || sm.window_xy > 10.0 || sm.window_theta > 3.2)
+    fail("scan_match: windows must be in 0..10 m and 0..3.2 rad");
+  if (!(sm.sigma > 0.0) || sm.levels < 0 || sm.levels > 8 || sm.refine_iterations < 0 || sm.refine_iterations > 1000)
+    fail("scan_match: sigma > 0, levels in 0..8, refine_iterations in 0..1000");
+  if (!(sm.min_score >= 0.0 && sm.min_score <= 1.0) || !(sm.min_information_ratio >= 0.0 && sm.min_information_ratio <= 1.0))
+    fail("scan_match: min_score and min_information_ratio must be in 0..1");
+  if (!(sm.k1 >= 0.0) || !(sm.k2 >= 0.0) || !(sm.min_sigma_trans >= 0.0) || !(sm.min_sigma_rot >= 0.0) ||
+      !(sm.sigma_xy >= 0.0) || !(sm.proposal_sigma_xy >= 0.0) || !(sm.proposal_sigma_theta >= 0.0))
+    fail("scan_match: noise parameters must be >= 0");
 }
 
 SlamSystem::SlamSystem(const SlamParams& params, Mode mode)
@@ -84,7 +94,10 @@ SlamSystem::SlamSystem(const SlamParams& params, Mode mode)
       mapper_(params.mapping, {params.lidar_offset_x, params.lidar_offset_y, params.lidar_offset_yaw}),
       action_(params.action),
       sensor_(params.sensor, params.mapping, {params.lidar_offset_x, params.lidar_offset_y, params.lidar_offset_yaw}),
-      filter_(params.filter) {
+      filter_(params.filter),
+      matcher_(ScanMatcherConfig{params.scan_match.window_xy, params.scan_match.window_theta, 0.0,
+                                 params.scan_match.levels, params.scan_match.sigma, params.scan_match.min_score,
+                                 params.scan_match.refine_iterations, params.scan_match.min_information_ratio}) {
   validate(params);
   map_ = Mapper::make_grid(params.mapping);
   sensor_.set_map(map_);
@@ -240,6 +253,7 @@ bool SlamSystem::process_scan(const LaserScan& scan) {
 
 void SlamSystem::run_filter(const LaserScan& scan, const StampedPose& odom_prev, const StampedPose& odom_cur) {
   const int64_t t = odom_cur.utime;
+  const Pose2D odom_ref = action_.reference();
   const bool moved = action_.update_odometry(odom_cur.pose);
   if (relocalizing_) {
     const auto& rp = params_.relocalization;
@@ -276,14 +290,20 @@ void SlamSystem::run_filter(const LaserScan& scan, const StampedPose& odom_prev,
   const bool resample =
       filter_.effective_sample_size() < params_.filter.resample_threshold * filter_.size() + 1e-9;
   if (resample) filter_.resample();
+  const bool matching = mode_ == Mode::kFullSlam && (params_.scan_match.odometry || params_.scan_match.proposal);
+  if (matching) {
+    sensor_.prepare_scan(scan, odom_prev, odom_cur);
+    match_odometry(odom_ref, odom_cur.pose);
+  }
   filter_.predict(action_);
+  if (matching && params_.scan_match.proposal && last_match_.found) refine_particles();
   if (mode_ == Mode::kActionOnly) {
     filter_.uniform_weights();
     filter_pose_ = {t, filter_.estimate()};
     pose_ = filter_pose_;
     return;
   }
-  sensor_.prepare_scan(scan, odom_prev, odom_cur);
+  if (!matching) sensor_.prepare_scan(scan, odom_prev, odom_cur);
   if (sensor_.num_rays() > 0) {
     filter_.weight(sensor_, 1.0, !resample);
   } else {
@@ -298,6 +318,49 @@ void SlamSystem::run_filter(const LaserScan& scan, const StampedPose& odom_prev,
       counters_.reinvigorations += filter_.reinvigorate(map_, params_.filter.reinvigorate_fraction) > 0 ? 1 : 0;
     }
   }
+}
+
+}  // namespace botlab::slam
+
+namespace botlab::slam {
+
+void SlamSystem::match_odometry(const Pose2D& odom_ref, const Pose2D& odom_cur) {
+  last_match_ = ScanMatchResult{};
+  const Pose2D predicted = compose(filter_pose_.pose, relative(odom_ref, odom_cur));
+  last_match_.pose = predicted;
+  sensor_.ray_ends(points_);
+  if (points_.empty() || !sensor_.has_map()) return;
+  matcher_.set_field(&sensor_.field(), sensor_.origin_x(), sensor_.origin_y(), sensor_.meters_per_cell());
+  last_match_ = matcher_.match(points_, predicted);
+  if (!last_match_.found) {
+    ++counters_.scan_match_rejected;
+    return;
+  }
+  Pose2D matched = last_match_.pose;
+  if (last_match_.degenerate) {
+    // Keep the odometry's position along the weak direction, the match across it.
+    const double dx = matched.x - predicted.x, dy = matched.y - predicted.y;
+    const double along = dx * last_match_.weak_x + dy * last_match_.weak_y;
+    matched.x -= along * last_match_.weak_x;
+    matched.y -= along * last_match_.weak_y;
+    ++counters_.scan_match_degenerate;
+  } else {
+    ++counters_.scan_matched;
+  }
+  if (!params_.scan_match.odometry) return;
+  const auto& sm = params_.scan_match;
+  ActionModelParams noise = params_.action;
+  noise.k1 = sm.k1;
+  noise.k2 = sm.k2;
+  noise.min_sigma_trans = sm.min_sigma_trans;
+  noise.min_sigma_rot = sm.min_sigma_rot;
+  noise.sigma_xy = sm.sigma_xy;
+  action_.set_delta(decompose_motion(filter_pose_.pose, matched), noise);
+}
+
+void SlamSystem::refine_particles() {
+  filter_.refine_each([this](Pose2D& pose) { pose = matcher_.refine_pose(points_, pose); });
+  filter_.jitter(params_.scan_match.proposal_sigma_xy, params_.scan_match.proposal_sigma_theta);
 }
 
 }  // namespace botlab::slam

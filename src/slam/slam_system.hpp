@@ -22,6 +22,7 @@
 #include "slam/laser_scan.hpp"
 #include "slam/mapping.hpp"
 #include "slam/particle_filter.hpp"
+#include "slam/scan_matcher.hpp"
 #include "slam/sensor_model.hpp"
 #include "slam/slam_params.hpp"
 
@@ -59,6 +60,9 @@ struct SlamCounters {
   int64_t poses_rejected = 0;
   int64_t reinvigorations = 0;
   int64_t invalid_rays = 0;     // 0, NaN, inf or negative ranges seen
+  int64_t scan_matched = 0;     // scan_match: good matches used as the odometry increment
+  int64_t scan_match_degenerate = 0;  // matches used only across their weak direction
+  int64_t scan_match_rejected = 0;    // no pose of the window scored min_score: odometry used
 };
 
 struct RelocalizationResult {
@@ -100,8 +104,12 @@ class SlamSystem {
   bool relocalizing() const { return relocalizing_; }
   const RelocalizationResult& relocalization() const { return reloc_; }
   const SlamParams& params() const { return params_; }
+  /// The last scan match (scan_match.odometry or .proposal), for diagnostics.
+  const ScanMatchResult& last_match() const { return last_match_; }
 
  private:
+  void match_odometry(const Pose2D& odom_ref, const Pose2D& odom_cur);
+  void refine_particles();
   void start_filter(const Pose2D& pose);
   void run_filter(const LaserScan& scan, const StampedPose& odom_prev, const StampedPose& odom_cur);
   void map_scan(const LaserScan& scan, const StampedPose& prev, const StampedPose& cur);
@@ -114,6 +122,9 @@ class SlamSystem {
   ActionModel action_;
   SensorModel sensor_;
   ParticleFilter filter_;
+  ScanMatcher matcher_;
+  ScanMatchResult last_match_;
+  std::vector<Point2> points_;
   PoseBuffer odometry_;
   PoseBuffer external_;
   SlamCounters counters_;

@@ -282,6 +282,9 @@ int run_replay(const Options& o, const SlamParams& params, const std::optional<O
   dropped["log_truncated"] = reader.truncated();
   j["dropped"] = dropped;
   j["reinvigorations"] = c.reinvigorations;
+  if (params.scan_match.odometry || params.scan_match.proposal) {
+    j["scan_match"] = {{"matched", c.scan_matched}, {"degenerate", c.scan_match_degenerate}, {"rejected", c.scan_match_rejected}};
+  }
   j["channels"] = channel_counts;
   if (o.random_initial_pos) {
     const auto& r = slam.relocalization();

@@ -72,7 +72,7 @@ std::optional<Msg> decode_message(const void* data, int64_t size) {
       return std::nullopt;
     }
   }
-  Msg msg;
+  Msg msg{};  // value-initialised: GCC cannot see that decode() writes every field
   try {
     if (msg.decode(data, 0, static_cast<int>(size)) < 0) {
       return std::nullopt;

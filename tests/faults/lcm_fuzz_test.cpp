@@ -127,7 +127,7 @@ struct Case {
   std::vector<Channel> inputs;
   const char* alive_channel;
   std::function<void(LcmBus&)> stimulus;  // makes it publish on alive_channel
-  std::vector<std::string> outputs;       // checked: finite and plausible (SLAM_POSE, CONTROLLER_PATH, MBOT_VEL_CMD)
+  std::vector<std::string> outputs = {};     // checked: finite and plausible (SLAM_POSE, CONTROLLER_PATH, MBOT_VEL_CMD)
 };
 
 class OutputChecks {

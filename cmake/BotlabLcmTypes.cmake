@@ -6,20 +6,31 @@ function(botlab_generate_lcmtypes)
   set(cpp_dir ${PROJECT_BINARY_DIR}/generated/cpp)
   set(py_dir ${PROJECT_BINARY_DIR}/generated/python)
   set(outputs)
+  set(py_outputs ${py_dir}/${ARG_PACKAGE}/__init__.py)
+  set(abs_files)
   foreach(lcm_file ${ARG_FILES})
     get_filename_component(abs ${lcm_file} ABSOLUTE)
     get_filename_component(type ${lcm_file} NAME_WE)
     set(hpp ${cpp_dir}/${ARG_PACKAGE}/${type}.hpp)
-    set(py ${py_dir}/${ARG_PACKAGE}/${type}.py)
     add_custom_command(
-      OUTPUT ${hpp} ${py}
+      OUTPUT ${hpp}
       COMMAND ${LCM_GEN} --cpp --cpp-hpath ${cpp_dir} ${abs}
-      COMMAND ${LCM_GEN} --python --ppath ${py_dir} ${abs}
       DEPENDS ${abs}
       COMMENT "lcm-gen ${type}"
       VERBATIM)
-    list(APPEND outputs ${hpp} ${py})
+    list(APPEND outputs ${hpp})
+    list(APPEND py_outputs ${py_dir}/${ARG_PACKAGE}/${type}.py)
+    list(APPEND abs_files ${abs})
   endforeach()
+  # Python in one lcm-gen call: every run rewrites the package's __init__.py, so one call per
+  # type run in parallel would interleave their writes and corrupt it.
+  add_custom_command(
+    OUTPUT ${py_outputs}
+    COMMAND ${LCM_GEN} --python --ppath ${py_dir} ${abs_files}
+    DEPENDS ${abs_files}
+    COMMENT "lcm-gen --python (${ARG_PACKAGE})"
+    VERBATIM)
+  list(APPEND outputs ${py_outputs})
   add_custom_target(${ARG_TARGET}_gen DEPENDS ${outputs})
   add_library(${ARG_TARGET} INTERFACE)
   add_dependencies(${ARG_TARGET} ${ARG_TARGET}_gen)

@@ -2,10 +2,15 @@
 // Safe decoding of LCM messages: a malformed buffer yields std::nullopt, never an exception or a
 // crash. lcm-gen's decoders trust variable-array lengths: a negative or huge count makes them
 // throw, or overflow an int and read far past the buffer. decode_message() therefore checks each
-// variable-length type's count against the bytes actually present before decoding.
+// variable-length type's count against the bytes actually present before decoding. Their string
+// decoders compute length - 1 in int: a length of 0 or INT32_MIN makes them copy gigabytes, so
+// every string's length is checked too (at least 1, its terminator, and inside the buffer).
 #include <mbot_lcm_msgs/lidar_t.hpp>
 #include <mbot_lcm_msgs/mbot_apriltag_array_t.hpp>
 #include <mbot_lcm_msgs/mbot_cone_array_t.hpp>
+#include <mbot_lcm_msgs/mbot_message_received_t.hpp>
+#include <mbot_lcm_msgs/mbot_slam_reset_t.hpp>
+#include <mbot_lcm_msgs/slam_status_t.hpp>
 #include <mbot_lcm_msgs/occupancy_grid_t.hpp>
 #include <mbot_lcm_msgs/particles_t.hpp>
 #include <mbot_lcm_msgs/path2D_t.hpp>
@@ -53,6 +58,49 @@ inline int64_t read_be_int32(const uint8_t* p) {
   return static_cast<int32_t>((uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | uint32_t{p[3]});
 }
 
+// A string's 4-byte length at `offset`: at least 1 (the terminator) and inside the buffer.
+// Returns the offset after the string, or -1.
+inline int64_t skip_string(const uint8_t* bytes, int64_t size, int64_t offset) {
+  if (offset < 0 || size - offset < 4) return -1;
+  const int64_t len = read_be_int32(bytes + offset);
+  if (len < 1 || len > size - offset - 4) return -1;
+  return offset + 4 + len;
+}
+
+// Types with strings: where they are. Types without strings pass.
+template <class Msg>
+inline bool strings_ok(const uint8_t*, int64_t) {
+  return true;
+}
+// fingerprint 8; utime 8, creation_time 8; channel.
+template <>
+inline bool strings_ok<mbot_lcm_msgs::mbot_message_received_t>(const uint8_t* b, int64_t size) {
+  return skip_string(b, size, 8 + 8 + 8) >= 0;
+}
+// fingerprint 8; utime 8, slam_mode 4; map_path.
+template <>
+inline bool strings_ok<mbot_lcm_msgs::slam_status_t>(const uint8_t* b, int64_t size) {
+  return skip_string(b, size, 8 + 8 + 4) >= 0;
+}
+// fingerprint 8; utime 8, slam_mode 4; slam_map_location; retain_pose.
+template <>
+inline bool strings_ok<mbot_lcm_msgs::mbot_slam_reset_t>(const uint8_t* b, int64_t size) {
+  return skip_string(b, size, 8 + 8 + 4) >= 0;
+}
+// fingerprint 8; utime 8, array_size 4; per cone: name, pose3D_t (48 bytes).
+template <>
+inline bool strings_ok<mbot_lcm_msgs::mbot_cone_array_t>(const uint8_t* b, int64_t size) {
+  if (size < 8 + 8 + 4) return false;
+  const int64_t count = read_be_int32(b + 8 + 8);
+  int64_t at = 8 + 8 + 4;
+  for (int64_t i = 0; i < count; ++i) {
+    at = skip_string(b, size, at);
+    if (at < 0 || size - at < 48) return false;
+    at += 48;
+  }
+  return true;
+}
+
 }  // namespace detail
 
 template <class Msg>
@@ -71,6 +119,9 @@ std::optional<Msg> decode_message(const void* data, int64_t size) {
     if (count < 0 || count * Layout::kMinElementBytes > remaining) {
       return std::nullopt;
     }
+  }
+  if (!detail::strings_ok<Msg>(static_cast<const uint8_t*>(data), size)) {
+    return std::nullopt;
   }
   Msg msg{};  // value-initialised: GCC cannot see that decode() writes every field
   try {

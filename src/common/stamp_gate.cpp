@@ -15,23 +15,24 @@ void StampGate::reset() {
   candidate_count_ = 0;
 }
 
-StampGate::Verdict StampGate::check(int64_t utime) {
-  if (!have_last_ || std::abs(span_us(last_, utime)) <= max_jump_us_) {
-    last_ = have_last_ ? std::max(last_, utime) : utime;
+StampGate::Verdict StampGate::check(int64_t stamp_utime, int64_t arrival_utime) {
+  // In double: INT64_MAX - INT64_MIN does not overflow, it is merely far.
+  const double offset = span_us(arrival_utime, stamp_utime);
+  if (!have_last_ || std::abs(offset - last_offset_) <= max_jump_us_) {
+    last_offset_ = offset;
     have_last_ = true;
     candidate_count_ = 0;
     return Verdict::kAccept;
   }
-  // Far from the stream: an outlier, unless it continues a run of far stamps that agree.
-  const double from_candidate = span_us(candidate_last_, utime);
-  if (candidate_count_ > 0 && from_candidate >= 0.0 && from_candidate <= max_jump_us_) {
+  // Far from the stream: an outlier, unless it continues a run of far offsets that agree.
+  if (candidate_count_ > 0 && std::abs(offset - candidate_offset_) <= max_jump_us_) {
     ++candidate_count_;
   } else {
     candidate_count_ = 1;
   }
-  candidate_last_ = utime;
+  candidate_offset_ = offset;
   if (candidate_count_ >= confirmations_) {
-    last_ = utime;
+    last_offset_ = offset;
     candidate_count_ = 0;
     ++jumps_;
     return Verdict::kJump;

@@ -103,7 +103,8 @@ SlamSystem::SlamSystem(const SlamParams& params, Mode mode)
                                  params.scan_match.levels, params.scan_match.sigma, params.scan_match.min_score,
                                  params.scan_match.refine_iterations, params.scan_match.min_information_ratio}),
       odometry_gate_(params.max_clock_jump, params.clock_jump_confirmations),
-      external_gate_(params.max_clock_jump, params.clock_jump_confirmations) {
+      external_gate_(params.max_clock_jump, params.clock_jump_confirmations),
+      scan_gate_(params.max_clock_jump, params.clock_jump_confirmations) {
   validate(params);
   map_ = Mapper::make_grid(params.mapping);
   sensor_.set_map(map_);
@@ -140,12 +141,12 @@ void SlamSystem::resume_from(const Pose2D& pose, const Pose2D& odometry_then) { 
 
 void SlamSystem::request_relocalization() { reloc_requested_ = true; }
 
-bool SlamSystem::add_gated(PoseBuffer& buffer, StampGate& gate, const StampedPose& pose) {
+bool SlamSystem::add_gated(PoseBuffer& buffer, StampGate& gate, const StampedPose& pose, int64_t arrival_utime) {
   if (!params_.plausible.pose(pose.pose.x, pose.pose.y, pose.pose.theta)) {
     ++counters_.implausible;
     return false;
   }
-  switch (gate.check(pose.utime)) {
+  switch (gate.check(pose.utime, arrival_utime)) {
     case StampGate::Verdict::kReject:
       ++counters_.clock_rejected;
       return false;
@@ -161,33 +162,38 @@ bool SlamSystem::add_gated(PoseBuffer& buffer, StampGate& gate, const StampedPos
   return buffer.add(pose);
 }
 
-bool SlamSystem::add_odometry(const StampedPose& odometry) {
-  if (!add_gated(odometry_, odometry_gate_, odometry)) {
+bool SlamSystem::add_odometry(const StampedPose& odometry, int64_t arrival_utime) {
+  if (!add_gated(odometry_, odometry_gate_, odometry, arrival_utime)) {
     ++counters_.odometry_rejected;
     return false;
   }
   return true;
 }
 
-bool SlamSystem::add_external_pose(const StampedPose& pose) {
-  if (!add_gated(external_, external_gate_, pose)) {
+bool SlamSystem::add_external_pose(const StampedPose& pose, int64_t arrival_utime) {
+  if (!add_gated(external_, external_gate_, pose, arrival_utime)) {
     ++counters_.poses_rejected;
     return false;
   }
   return true;
 }
 
-bool SlamSystem::implausible_time(const LaserScan& scan) const {
-  const PoseBuffer& buf = mode_ == Mode::kMappingOnly ? external_ : odometry_;
-  if (buf.empty()) return false;
-  const double limit = params_.max_clock_jump * 1e6;
-  return std::abs(span_us(buf.newest(), scan.end_time())) > limit ||
-         std::abs(span_us(buf.newest(), scan.start_time())) > limit;
+bool SlamSystem::admit_scan(const LaserScan& scan, int64_t arrival_utime) {
+  switch (scan_gate_.check(scan.end_time(), arrival_utime)) {
+    case StampGate::Verdict::kReject:
+      ++counters_.clock_rejected;
+      return false;
+    case StampGate::Verdict::kJump:
+      last_scan_time_ = INT64_MIN;  // the scans moved to a new time base (counted by the pose gates)
+      return true;
+    case StampGate::Verdict::kAccept: break;
+  }
+  return true;
 }
 
 bool SlamSystem::ready(const LaserScan& scan) const {
   const PoseBuffer& buf = mode_ == Mode::kMappingOnly ? external_ : odometry_;
-  return !buf.empty() && (buf.newest() >= scan.end_time() || implausible_time(scan));
+  return !buf.empty() && buf.newest() >= scan.end_time();
 }
 
 void SlamSystem::start_filter(const Pose2D& pose) {
@@ -221,10 +227,6 @@ bool SlamSystem::process_scan(const LaserScan& scan) {
   }
   for (float r : scan.ranges) {
     if (classify_range(r, 0.0, 1e30) == RayClass::kInvalid) ++counters_.invalid_rays;
-  }
-  if (implausible_time(scan)) {
-    ++counters_.clock_rejected;
-    return false;
   }
   const int64_t t = scan.end_time();
   if (t <= last_scan_time_) {

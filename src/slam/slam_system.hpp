@@ -95,12 +95,19 @@ class SlamSystem {
   /// The next scan starts a global relocalization on the current map (needs set_map first).
   void request_relocalization();
 
-  bool add_odometry(const StampedPose& odometry);
+  /// arrival_utime: when the message arrived (host clock live, the log's event time in a replay);
+  /// a stamp whose offset from its arrival jumps is an outlier (common/stamp_gate.hpp). Without
+  /// it the stamp is trusted.
+  bool add_odometry(const StampedPose& odometry, int64_t arrival_utime);
+  bool add_odometry(const StampedPose& odometry) { return add_odometry(odometry, odometry.utime); }
   /// Poses used by mapping-only (SLAM_POSE or TRUE_POSE).
-  bool add_external_pose(const StampedPose& pose);
+  bool add_external_pose(const StampedPose& pose, int64_t arrival_utime);
+  bool add_external_pose(const StampedPose& pose) { return add_external_pose(pose, pose.utime); }
+  /// Whether a scan that arrived at arrival_utime is stamped in line with the scans before it;
+  /// false (counted as clock_rejected) for an outlier, which the caller drops.
+  bool admit_scan(const LaserScan& scan, int64_t arrival_utime);
 
-  /// True when the buffer the scan needs already reaches the scan's end time, or never will (the
-  /// scan is stamped implausibly far from it: process_scan() rejects it at once).
+  /// True when the buffer the scan needs already reaches the scan's end time.
   bool ready(const LaserScan& scan) const;
   /// Processes a scan. Returns true if it produced a new pose.
   bool process_scan(const LaserScan& scan);
@@ -125,8 +132,7 @@ class SlamSystem {
   void start_filter(const Pose2D& pose);
   void run_filter(const LaserScan& scan, const StampedPose& odom_prev, const StampedPose& odom_cur);
   void map_scan(const LaserScan& scan, const StampedPose& prev, const StampedPose& cur);
-  bool add_gated(PoseBuffer& buffer, StampGate& gate, const StampedPose& pose);
-  bool implausible_time(const LaserScan& scan) const;
+  bool add_gated(PoseBuffer& buffer, StampGate& gate, const StampedPose& pose, int64_t arrival_utime);
 
   SlamParams params_;
   Mode mode_;
@@ -143,6 +149,7 @@ class SlamSystem {
   PoseBuffer external_;
   StampGate odometry_gate_;
   StampGate external_gate_;
+  StampGate scan_gate_;
   SlamCounters counters_;
   Pose2D initial_pose_;
   std::optional<std::pair<Pose2D, Pose2D>> resume_;  // (pose, odometry then)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/conversions.hpp"
+#include "common/stamp_gate.hpp"
 #include "slam_runner.hpp"
 #include "synthetic_world.hpp"
 
@@ -69,21 +70,21 @@ RunResult run(const Fault& fault) {
   for (size_t k = 0; k < log.scans.size(); ++k) {
     const LaserScan& scan = log.scans[k];
     while (oi < log.odometry.size() && log.odometry[oi].utime <= scan.end_time() + 20'000) {
-      runner.on_odometry(to_lcm(log.odometry[oi].pose, log.odometry[oi].utime + shift));
+      runner.on_odometry(to_lcm(log.odometry[oi].pose, log.odometry[oi].utime + shift), log.odometry[oi].utime);
       ++oi;
     }
-    runner.on_lidar(lidar_message(scan, shift));
+    runner.on_lidar(lidar_message(scan, shift), scan.end_time());
     if (k == 15) {
       const int64_t base = scan.end_time();
       const auto far = [&](int64_t offset) { return offset > kMax - base ? kMax : base + offset; };
-      if (fault.kind == Fault::kOdometry) runner.on_odometry(to_lcm(log.odometry[oi].pose, far(fault.stamp_offset)));
+      if (fault.kind == Fault::kOdometry) runner.on_odometry(to_lcm(log.odometry[oi].pose, far(fault.stamp_offset)), base);
       if (fault.kind == Fault::kLidar) {
         const LaserScan& next = log.scans[k + 1];
         mbot_lcm_msgs::lidar_t m = lidar_message(next, 0);
         const int64_t end = far(fault.stamp_offset);
         m.utime = end - (next.end_time() - next.utime);
         for (size_t i = 0; i < m.times.size(); ++i) m.times[i] = end - (next.end_time() - next.times[i]);
-        runner.on_lidar(m);
+        runner.on_lidar(m, base);
       }
       if (fault.kind == Fault::kShiftAll) shift = fault.stamp_offset;
       before_fault = runner.trajectory().size();
@@ -127,6 +128,34 @@ TEST(ClockJump, ANewTimeBaseIsFollowedAfterAFewMessages) {
     // At most the scans around the switch are lost.
     EXPECT_GE(r.poses_after_fault + 2, clean.poses_after_fault);
   }
+}
+
+TEST(StampGate, GapsInSparseDataAreNotClockJumps) {
+  // A CARMEN-style log: a message every 3-30 s, stamped at its arrival (plus a steady offset).
+  StampGate gate(5.0, 3);
+  int64_t t = 1'000'000'000;
+  for (int i = 0; i < 50; ++i) {
+    t += (3 + (i * 7) % 28) * kSecond;
+    EXPECT_EQ(gate.check(t + 250'000, t), StampGate::Verdict::kAccept) << i;
+  }
+  EXPECT_EQ(gate.rejected(), 0);
+}
+
+TEST(StampGate, AStampFarFromItsArrivalIsAnOutlierAndAgreeingOnesAreANewTimeBase) {
+  StampGate gate(5.0, 3);
+  const int64_t t = 5'000 * kSecond;
+  EXPECT_EQ(gate.check(t, t), StampGate::Verdict::kAccept);
+  EXPECT_EQ(gate.check(t + 10 * kSecond, t + 20'000), StampGate::Verdict::kReject);
+  EXPECT_EQ(gate.check(kMax, t + 40'000), StampGate::Verdict::kReject);
+  EXPECT_EQ(gate.check(std::numeric_limits<int64_t>::min(), t + 50'000), StampGate::Verdict::kReject);
+  EXPECT_EQ(gate.check(t + 60'000, t + 60'000), StampGate::Verdict::kAccept);
+  // Every stamp moves by an hour: followed at the third.
+  EXPECT_EQ(gate.check(t + 3600 * kSecond, t + 80'000), StampGate::Verdict::kReject);
+  EXPECT_EQ(gate.check(t + 3600 * kSecond + 20'000, t + 100'000), StampGate::Verdict::kReject);
+  EXPECT_EQ(gate.check(t + 3600 * kSecond + 40'000, t + 120'000), StampGate::Verdict::kJump);
+  EXPECT_EQ(gate.check(t + 3600 * kSecond + 60'000, t + 140'000), StampGate::Verdict::kAccept);
+  EXPECT_EQ(gate.rejected(), 5);
+  EXPECT_EQ(gate.jumps(), 1);
 }
 
 }  // namespace botlab::slam

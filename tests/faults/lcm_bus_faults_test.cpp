@@ -4,9 +4,13 @@
 // controller and the bridge logic (runs under ASan + UBSan in CI).
 #include <gtest/gtest.h>
 
+#include <mbot_lcm_msgs/mbot_cone_array_t.hpp>
+#include <mbot_lcm_msgs/mbot_message_received_t.hpp>
+#include <mbot_lcm_msgs/mbot_slam_reset_t.hpp>
 #include <mbot_lcm_msgs/path2D_t.hpp>
 #include <mbot_lcm_msgs/pose2D_t.hpp>
 #include <mbot_lcm_msgs/timestamp_t.hpp>
+#include <mbot_lcm_msgs/slam_status_t.hpp>
 #include <mbot_lcm_msgs/twist2D_t.hpp>
 
 #include <cmath>
@@ -36,6 +40,50 @@ void pump(LcmBus& bus) {
   }
 }
 }  // namespace
+
+// Overwrites the big-endian int32 at `offset`.
+void put_int32(std::vector<uint8_t>& b, size_t offset, int32_t v) {
+  const auto u = static_cast<uint32_t>(v);
+  for (int k = 0; k < 4; ++k) b[offset + static_cast<size_t>(k)] = static_cast<uint8_t>(u >> (24 - 8 * k));
+}
+
+// lcm-gen's string decoder copies length - 1 bytes computed in int: a length of 0 or INT32_MIN
+// would copy gigabytes (a crash found by the process fuzzer). Each is a clean decode failure.
+TEST(LcmCodecFaults, StringLengthsBelowOneAreRejected) {
+  mbot_lcm_msgs::mbot_message_received_t ack{};
+  ack.channel = "CONTROLLER_PATH";
+  mbot_lcm_msgs::slam_status_t status{};
+  status.map_path = "/tmp/map.map";
+  mbot_lcm_msgs::mbot_slam_reset_t reset{};
+  reset.slam_map_location = "/tmp/map.map";
+  mbot_lcm_msgs::mbot_cone_array_t cones{};
+  cones.array_size = 2;
+  cones.detections.resize(2);
+  cones.detections[0].name = "red_cone";
+  cones.detections[1].name = "blue_cone";
+  auto ack_b = encode_message(ack), status_b = encode_message(status), reset_b = encode_message(reset),
+       cones_b = encode_message(cones);
+  ASSERT_TRUE(decode(ack, ack_b));
+  ASSERT_TRUE(decode(status, status_b));
+  ASSERT_TRUE(decode(reset, reset_b));
+  ASSERT_TRUE(decode(cones, cones_b));
+  EXPECT_EQ(decode(cones, cones_b)->detections[1].name, "blue_cone");
+  const size_t second_cone = 8 + 8 + 4 + 4 + 9 + 48;  // after the first name ("red_cone" + NUL) and pose
+  for (const int32_t bad : {0, -1, INT32_MIN, INT32_MAX}) {
+    SCOPED_TRACE(bad);
+    auto a = ack_b, st = status_b, r = reset_b, c0 = cones_b, c1 = cones_b;
+    put_int32(a, 24, bad);
+    put_int32(st, 20, bad);
+    put_int32(r, 20, bad);
+    put_int32(c0, 20, bad);
+    put_int32(c1, second_cone, bad);
+    EXPECT_FALSE(decode(ack, a));
+    EXPECT_FALSE(decode(status, st));
+    EXPECT_FALSE(decode(reset, r));
+    EXPECT_FALSE(decode(cones, c0));
+    EXPECT_FALSE(decode(cones, c1));
+  }
+}
 
 TEST(LcmBusFaults, ThrowingHandlersAreCountedAndTheBusGoesOn) {
   LcmBus bus("memq://");

@@ -5,6 +5,8 @@
 // must still answer a good message, and exit 0 on SIGTERM.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <mbot_lcm_msgs/exploration_status_t.hpp>
 #include <mbot_lcm_msgs/lidar_t.hpp>
 #include <mbot_lcm_msgs/mbot_encoders_t.hpp>
@@ -102,6 +104,12 @@ class Child {
     }
   }
   bool alive() { return pid_ > 0 && ::waitpid(pid_, &status_, WNOHANG) == 0; }
+  /// How it ended (after alive() returned false).
+  std::string how_it_ended() const {
+    if (WIFEXITED(status_)) return "exit status " + std::to_string(WEXITSTATUS(status_));
+    if (WIFSIGNALED(status_)) return std::string("signal ") + strsignal(WTERMSIG(status_));
+    return "unknown";
+  }
   /// SIGTERM, then the exit status (or -1 if it had to be killed / died of a signal).
   int terminate() {
     if (pid_ <= 0) return -1;
@@ -185,7 +193,7 @@ void run_case(const Case& c, int port, const std::function<bool(LcmBus&)>& answe
   })) << c.program << " did not come up";
   const int64_t n = fuzz_messages();
   fuzz(bus, c.inputs, n, static_cast<uint64_t>(port));
-  ASSERT_TRUE(child.alive()) << c.program << " died during " << n << " fuzz messages";
+  ASSERT_TRUE(child.alive()) << c.program << " died during " << n << " fuzz messages: " << child.how_it_ended();
   EXPECT_TRUE(answers_good_message(bus)) << c.program << " does not answer a good message after the fuzz";
   EXPECT_EQ(out.bad, 0) << c.program << " published non-finite or implausible values";
   EXPECT_EQ(child.terminate(), 0) << c.program << " after the fuzz";

@@ -199,21 +199,21 @@ int run_replay(const Options& o, const SlamParams& params, const std::optional<O
         ++decode_failures[ch];
         continue;
       }
-      runner.on_lidar(*m);
+      runner.on_lidar(*m, ev->timestamp);
     } else if (ch == channels::kOdometry && mode != Mode::kMappingOnly) {
       auto m = ev->decode<mbot_lcm_msgs::pose2D_t>();
       if (!m) {
         ++decode_failures[ch];
         continue;
       }
-      runner.on_odometry(*m);
+      runner.on_odometry(*m, ev->timestamp);
     } else if (mode == Mode::kMappingOnly && ch == pose_channel) {
       auto m = ev->decode<mbot_lcm_msgs::pose2D_t>();
       if (!m) {
         ++decode_failures[ch];
         continue;
       }
-      runner.on_external_pose(*m);
+      runner.on_external_pose(*m, ev->timestamp);
     }
     if (tty && (events & 255) == 0) {
       const int percent = static_cast<int>(100.0 * reader.position() / std::max<int64_t>(1, reader.file_size()));
@@ -353,11 +353,11 @@ int run_live(const Options& o, const SlamParams& params, std::optional<Occupancy
       if (o.continue_in_slam) runner.slam().reset(Mode::kFullSlam, true);
     }
   };
-  bus.subscribe<mbot_lcm_msgs::pose2D_t>(channels::kOdometry, [&](const mbot_lcm_msgs::pose2D_t& m) { runner.on_odometry(m); });
-  bus.subscribe<mbot_lcm_msgs::lidar_t>(channels::kLidar, [&](const mbot_lcm_msgs::lidar_t& m) { runner.on_lidar(m); });
+  bus.subscribe<mbot_lcm_msgs::pose2D_t>(channels::kOdometry, [&](const mbot_lcm_msgs::pose2D_t& m) { runner.on_odometry(m, now_utime()); });
+  bus.subscribe<mbot_lcm_msgs::lidar_t>(channels::kLidar, [&](const mbot_lcm_msgs::lidar_t& m) { runner.on_lidar(m, now_utime()); });
   const std::string pose_channel = o.pose_channel == "auto" ? channels::kSlamPose : o.pose_channel;
   bus.subscribe<mbot_lcm_msgs::pose2D_t>(pose_channel, [&](const mbot_lcm_msgs::pose2D_t& m) {
-    if (runner.slam().mode() == Mode::kMappingOnly) runner.on_external_pose(m);
+    if (runner.slam().mode() == Mode::kMappingOnly) runner.on_external_pose(m, now_utime());
   });
   int64_t resets_rejected = 0;
   bus.subscribe<mbot_lcm_msgs::mbot_slam_reset_t>(channels::kSystemReset, [&](const mbot_lcm_msgs::mbot_slam_reset_t& m) {

@@ -18,18 +18,19 @@ void SlamRunner::rebuild(Mode mode) {
   pending_.clear();
 }
 
-void SlamRunner::on_odometry(const mbot_lcm_msgs::pose2D_t& msg) {
-  slam_->add_odometry(stamped(msg));
+void SlamRunner::on_odometry(const mbot_lcm_msgs::pose2D_t& msg, int64_t arrival_utime) {
+  slam_->add_odometry(stamped(msg), arrival_utime);
   drain(kMaxPending);
 }
 
-void SlamRunner::on_external_pose(const mbot_lcm_msgs::pose2D_t& msg) {
-  slam_->add_external_pose(stamped(msg));
+void SlamRunner::on_external_pose(const mbot_lcm_msgs::pose2D_t& msg, int64_t arrival_utime) {
+  slam_->add_external_pose(stamped(msg), arrival_utime);
   drain(kMaxPending);
 }
 
-void SlamRunner::on_lidar(const mbot_lcm_msgs::lidar_t& msg) {
-  pending_.push_back(scan_from_lcm(msg, &bad_times_));
+void SlamRunner::on_lidar(const mbot_lcm_msgs::lidar_t& msg, int64_t arrival_utime) {
+  LaserScan scan = scan_from_lcm(msg, &bad_times_);
+  if (slam_->admit_scan(scan, arrival_utime)) pending_.push_back(std::move(scan));
   // A live robot must not stall when odometry stops: process old scans anyway.
   drain(kMaxPending);
 }

@@ -30,9 +30,11 @@ class SlamRunner {
   /// Replaces the system (mode switch without retaining anything, e.g. a new map).
   void rebuild(Mode mode);
 
-  void on_odometry(const mbot_lcm_msgs::pose2D_t& msg);
-  void on_external_pose(const mbot_lcm_msgs::pose2D_t& msg);
-  void on_lidar(const mbot_lcm_msgs::lidar_t& msg);
+  /// arrival_utime: when the message arrived (now_utime() live, the event's time in a replay);
+  /// stamps are judged against it (SlamSystem::add_odometry, common/stamp_gate.hpp).
+  void on_odometry(const mbot_lcm_msgs::pose2D_t& msg, int64_t arrival_utime);
+  void on_external_pose(const mbot_lcm_msgs::pose2D_t& msg, int64_t arrival_utime);
+  void on_lidar(const mbot_lcm_msgs::lidar_t& msg, int64_t arrival_utime);
   /// Processes every pending scan regardless of readiness (end of a log).
   void flush();
 

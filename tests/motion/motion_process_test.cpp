@@ -105,9 +105,11 @@ TEST(MotionProcess, ControllerContract) {
   t.join();
 }
 
-TEST(MotionProcess, DriveSquarePublishesUntilAcknowledged) {
+TEST(MotionProcess, DriveSquarePublishesUntilAcknowledgedThenWaitsForTheDrive) {
   LcmBus bus(kUrl);
   std::atomic<bool> stop{false};
+  std::atomic<int> paths{0};
+  bus.subscribe_raw(channels::kControllerPath, [&](const void*, int64_t) { ++paths; });
   std::thread t([&] {
     int64_t last = 0;
     while (!stop) {
@@ -126,11 +128,20 @@ TEST(MotionProcess, DriveSquarePublishesUntilAcknowledged) {
     ChildProcess lonely({std::string(BOTLAB_BIN_DIR) + "/drive_square", "--lcm-url", kUrl, "--timeout", "1.5"});
     EXPECT_EQ(lonely.wait_exit(10.0), 1);
   }
+  // With a controller the path is acknowledged; the robot (odometry) stands still, so the path is
+  // never driven: the program keeps waiting (and says why when --finish-timeout runs out).
   ChildProcess controller({std::string(BOTLAB_BIN_DIR) + "/mbot_motion_controller", "--lcm-url", kUrl, "--duration", "30"});
-  ChildProcess square({std::string(BOTLAB_BIN_DIR) + "/drive_square", "--lcm-url", kUrl, "--loops", "2", "--timeout", "10"});
-  EXPECT_EQ(square.wait_exit(15.0), 0);
+  const std::string square_log = ::testing::TempDir() + "motion_process_square_" + std::to_string(::getpid()) + ".log";
+  ChildProcess square({std::string(BOTLAB_BIN_DIR) + "/drive_square", "--lcm-url", kUrl, "--loops", "2", "--timeout", "10",
+                       "--finish-timeout", "3"},
+                      square_log);
+  EXPECT_EQ(square.wait_exit(15.0), 1);
+  EXPECT_TRUE(file_contains(square_log, "acknowledged"));
+  EXPECT_TRUE(file_contains(square_log, "not driven within 3 s"));
   ChildProcess maze({std::string(BOTLAB_BIN_DIR) + "/drive_maze", "--lcm-url", kUrl, "--timeout", "10"});
-  EXPECT_EQ(maze.wait_exit(15.0), 0);
+  const int before = paths;
+  ASSERT_TRUE(wait_for([&] { return paths > before; }, 10.0)) << "drive_maze sent no path";
+  EXPECT_EQ(maze.stop(), 0);  // SIGTERM while it waits for the drive: a normal exit
   stop = true;
   t.join();
 }

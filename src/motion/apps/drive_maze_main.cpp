@@ -15,7 +15,9 @@ int main(int argc, char** argv) {
   int loops = 1;
   double timeout_s = 10.0;
   app.add_option("--loops", loops, "times around the circuit")->check(CLI::Range(1, 100));
+  double finish_timeout_s = 0.0;
   app.add_option("--timeout", timeout_s, "seconds to wait for a pose and the acknowledgement");
+  app.add_option("--finish-timeout", finish_timeout_s, "seconds to wait for the robot to drive the path (0 = no limit)");
   sim::SimParams sim_params;
   params::Binder binder(app);
   binder.bind("sim", sim_params);
@@ -29,8 +31,8 @@ int main(int argc, char** argv) {
       waypoints.insert(waypoints.end(), c.begin() + 1, c.end());
     }
     LcmBus bus(resolve_lcm_url(url));
-    return motion::publish_path_until_acknowledged(
-        bus, [&](const Pose2D& start) { return motion::waypoint_path(start, waypoints); }, timeout_s);
+    return motion::drive_path(
+        bus, [&](const Pose2D& start) { return motion::waypoint_path(start, waypoints); }, timeout_s, finish_timeout_s);
   } catch (const std::exception& e) {
     spdlog::error("drive_maze: {}", e.what());
     return 1;

@@ -11,12 +11,14 @@ int main(int argc, char** argv) {
   double side = 1.0, timeout_s = 10.0;
   app.add_option("--loops", loops, "times around the square")->check(CLI::Range(1, 1000));
   app.add_option("--side", side, "side length (m)")->check(CLI::Range(0.05, 100.0));
+  double finish_timeout_s = 0.0;
   app.add_option("--timeout", timeout_s, "seconds to wait for a pose and the acknowledgement");
+  app.add_option("--finish-timeout", finish_timeout_s, "seconds to wait for the robot to drive the path (0 = no limit)");
   CLI11_PARSE(app, argc, argv);
   try {
     LcmBus bus(resolve_lcm_url(url));
-    return motion::publish_path_until_acknowledged(
-        bus, [&](const Pose2D& start) { return motion::square_path(start, side, loops); }, timeout_s);
+    return motion::drive_path(
+        bus, [&](const Pose2D& start) { return motion::square_path(start, side, loops); }, timeout_s, finish_timeout_s);
   } catch (const std::exception& e) {
     spdlog::error("drive_square: {}", e.what());
     return 1;

@@ -100,9 +100,8 @@ RunResult run_chain(bool lidar_pty, const std::string& url, const std::filesyste
     EXPECT_TRUE(wait_for([&] { std::lock_guard l(m); return r.scans >= 5 && !r.errors.empty(); }, 10.0))
         << tag << ": no LIDAR or no SLAM_POSE";
     ChildProcess square({bin + "/drive_square", "--lcm-url", url, "--loops", "1", "--timeout", "10"});
-    EXPECT_EQ(square.wait_exit(12.0), 0) << tag << ": path not acknowledged";
-    // One loop of the 1 m square takes about 11 s; then a little standing still.
-    wait_for([] { return false; }, 13.0);
+    // drive_square exits 0 once the robot has driven the loop of the 1 m square (about 11 s).
+    EXPECT_EQ(square.wait_exit(45.0), 0) << tag << ": square not driven";
     controller.stop();
     slam.stop();
     if (driver) {

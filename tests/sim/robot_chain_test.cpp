@@ -63,8 +63,9 @@ TEST(RobotChain, SimBridgeControllerDriveSquare) {
   ASSERT_TRUE(wait_for([&] { std::lock_guard l(m); return counts[channels::kOdometry] > 100; }, 10.0))
       << "no odometry through the bridge";
   ChildProcess square({bin + "/drive_square", "--lcm-url", url, "--loops", "1", "--timeout", "10"});
-  EXPECT_EQ(square.wait_exit(12.0), 0) << "path not acknowledged";
-  // One loop: out to about (1, 1) and back to the start (about 11 s at 0.4 m/s).
+  // drive_square exits 0 once the robot has driven the loop (about 11 s at 0.4 m/s).
+  EXPECT_EQ(square.wait_exit(45.0), 0) << "square not driven";
+  // One loop: out to about (1, 1) and back to the start, judged from TRUE_POSE.
   EXPECT_TRUE(wait_for(
       [&] {
         std::lock_guard l(m);

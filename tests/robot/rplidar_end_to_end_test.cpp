@@ -102,6 +102,8 @@ RunResult run_chain(bool lidar_pty, const std::string& url, const std::filesyste
     ChildProcess square({bin + "/drive_square", "--lcm-url", url, "--loops", "1", "--timeout", "10"});
     // drive_square exits 0 once the robot has driven the loop of the 1 m square (about 11 s).
     EXPECT_EQ(square.wait_exit(45.0), 0) << tag << ": square not driven";
+    // Enough revolutions for the rate figure (over 10 s at 7 Hz), standing still at the end.
+    EXPECT_TRUE(wait_for([&] { std::lock_guard l(m); return r.scans >= 90; }, 20.0)) << tag << ": LIDAR stopped";
     controller.stop();
     slam.stop();
     if (driver) {

@@ -158,6 +158,27 @@ motion:
     align_final_heading: true
   command_rate_hz: 25
   slam_pose_timeout_s: 0.5
+  # LIDAR safety layer (src/motion/safety_layer.hpp): every command is capped so the robot stops
+  # stop_margin short of anything in the band its footprint sweeps.
+  safety:
+    enabled: true
+    max_deceleration: 1.5         # m/s^2
+    reaction_time_s: 0.1          # s before braking starts
+    stop_margin: 0.06             # m beyond the footprint (the lidar is blind within 0.15 m of its centre)
+    slowdown_distance: 0.0        # m, reported slow-down zone beyond the stopping distance
+    side_margin: 0.02             # m, swept band = footprint widened by this each side
+    max_scan_age_s: 0.5           # s, older scans are stale
+    stale_scan_stops: false       # stale or missing scan: pass the command (reported) or stop
+    max_arc_angle_deg: 180        # deg along a turning arc
+  # Stuck detection (src/motion/stuck_detector.hpp): odometry moves, gyro and LIDAR do not.
+  stuck:
+    enabled: true
+    window_s: 1.5
+    min_odometry_distance: 0.15   # m
+    min_odometry_rotation: 0.6    # rad
+    min_evidence: 0.015           # m, scans fit "did not move" this much better than "moved as odometry says"
+    max_gyro_fraction: 0.25
+    hold_s: 2.0                   # s stopped after a detection
 
 # A* planner (report eqs. 33-39; src/planning/astar.hpp SearchParams).
 planning:
@@ -182,6 +203,9 @@ exploration:
   stall_distance: 0.02            # m, moving less than this is no progress
   max_home_attempts: 5            # plans home before FAILED
   start_escape_radius: 0.3        # m, exploration lets the robot escape to clearance from this close
+  home_dwell_s: 1.0               # s still within home_tolerance before COMPLETED
+  home_still_distance: 0.015      # m, moving less than this during the dwell is still
+  home_still_heading_deg: 3.0     # deg, turning less than this during the dwell is still
 
 # SLAM (src/slam/slam_params.hpp): mbot_slam. Mapping (report Alg. 1), action model (eqs. 21-29, Table I),
 # sensor model (eqs. 30-31), particle filter (Alg. 2), relocalization. CARMEN and full-rays settings:

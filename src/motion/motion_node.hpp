@@ -17,6 +17,8 @@
 
 #include "common/pose2d.hpp"
 #include "motion/carrot_controller.hpp"
+#include "motion/safety_layer.hpp"
+#include "motion/stuck_detector.hpp"
 
 namespace botlab::motion {
 
@@ -24,12 +26,16 @@ struct MotionNodeParams {
   CarrotParams carrot;
   double command_rate_hz = 25.0;
   double slam_pose_timeout_s = 0.5;  // older SLAM poses fall back to odometry
+  SafetyParams safety;  // applied by mbot_motion_controller to every command (motion/safety_layer.hpp)
+  StuckParams stuck;    // motion/stuck_detector.hpp
 
   template <class V>
   void visit(V& v) {
     v.section("carrot", carrot);
     v("command_rate_hz", command_rate_hz, "MBOT_VEL_CMD publishing rate (Hz)");
     v("slam_pose_timeout_s", slam_pose_timeout_s, "use odometry when SLAM_POSE is older than this (s)");
+    v.section("safety", safety);
+    v.section("stuck", stuck);
   }
 };
 

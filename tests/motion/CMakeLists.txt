@@ -1,2 +1,2 @@
-botlab_add_test(motion_controller_test SOURCES carrot_controller_test.cpp motion_node_test.cpp DEPS botlab_motion LABEL unit)
+botlab_add_test(motion_controller_test SOURCES carrot_controller_test.cpp motion_node_test.cpp safety_layer_test.cpp DEPS botlab_motion LABEL unit)
 botlab_add_test(motion_process_test SOURCES motion_process_test.cpp DEPS botlab_motion LABEL integration TIMEOUT 90)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <numbers>
 
 #include "common/time.hpp"
 
@@ -83,6 +84,11 @@ ExplorationOutput ExplorationStateMachine::update(const ExplorationInput& in) {
   if (in.pose) {
     if (std::isfinite(in.pose->x) && std::isfinite(in.pose->y) && std::isfinite(in.pose->theta)) {
       pose_ = in.pose;
+      if (!still_pose_ || distance(*pose_, *still_pose_) > params_.home_still_distance ||
+          std::abs(angle_diff(pose_->theta, still_pose_->theta)) > params_.home_still_heading_deg * std::numbers::pi / 180.0) {
+        still_pose_ = pose_;
+        still_since_us_ = now;
+      }
     } else {
       ++dropped_poses_;
       out.log.push_back("dropped a non-finite pose");
@@ -297,12 +303,24 @@ void ExplorationStateMachine::step_exploring(ExplorationOutput& out, int64_t now
   }
 }
 
+double ExplorationStateMachine::still_for_s(int64_t now) const {
+  return still_pose_ ? static_cast<double>(now - still_since_us_) * 1e-6 : 0.0;
+}
+
 void ExplorationStateMachine::step_returning(ExplorationOutput& out, int64_t now, bool map_changed) {
+  // COMPLETED only once the robot has stopped at home: within the tolerance and still for the
+  // dwell (a robot passing through, or still settling, is not done yet).
   if (distance(*pose_, *home_) <= params_.home_tolerance) {
-    out.log.push_back(fmt::format("home reached: {:.3f} m from ({:.3f}, {:.3f})", distance(*pose_, *home_), home_->x,
-                                  home_->y));
-    enter(ExplorationState::kCompleted, out, now);
-    return;
+    if (still_for_s(now) >= params_.home_dwell_s) {
+      out.log.push_back(fmt::format("home reached: {:.3f} m from ({:.3f}, {:.3f}), still for {:.1f} s",
+                                    distance(*pose_, *home_), home_->x, home_->y, still_for_s(now)));
+      enter(ExplorationState::kCompleted, out, now);
+      return;
+    }
+    if (!dwell_logged_) {
+      out.log.push_back(fmt::format("within {:.3f} m of home: waiting for the robot to stop", distance(*pose_, *home_)));
+      dwell_logged_ = true;
+    }
   }
   const bool timed_out =
       path_active_ && (now - drive_start_us_ > seconds_us(params_.drive_timeout_s) || stalled(now));

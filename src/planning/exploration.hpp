@@ -9,8 +9,9 @@
 // target_tolerance of the target, scan for scan_time_s, repeat. The path is re-planned when a new
 // map makes its remaining part invalid. A frontier whose target lies within revisit_radius of a
 // target already scanned is exhausted (it cannot be seen better from reachable space). When no
-// frontier is left (or all are exhausted): RETURNING_HOME until within home_tolerance of home,
-// then COMPLETED. FAILED, with the reason, when frontiers remain but none can be reached (or home
+// frontier is left (or all are exhausted): RETURNING_HOME until the robot has stopped at home
+// (within home_tolerance of home, and the pose has stayed within home_still_distance and
+// home_still_heading_deg for home_dwell_s), then COMPLETED. FAILED, with the reason, when frontiers remain but none can be reached (or home
 // cannot be reached). Each state that finishes publishes its STATUS_COMPLETE.
 #include <cstdint>
 #include <optional>
@@ -39,6 +40,9 @@ struct ExplorationParams {
   double stall_distance = 0.02;        // m, "no progress": the pose moved less than this
   int max_home_attempts = 5;           // re-plans home (timeouts) before FAILED
   double start_escape_radius = 0.3;    // m; a robot too close to an obstacle first drives to the nearest valid cell
+  double home_dwell_s = 1.0;           // s the robot must stay still at home before COMPLETED
+  double home_still_distance = 0.015;  // m; "still": the pose moved less than this during the dwell
+  double home_still_heading_deg = 3.0;  // deg; and turned less than this
 
   template <class V>
   void visit(V& v) {
@@ -58,6 +62,9 @@ struct ExplorationParams {
     v("max_home_attempts", max_home_attempts, "plans home tried before FAILED");
     v("start_escape_radius", start_escape_radius,
       "m; when the robot is too close to an obstacle, plans start from the nearest valid cell this near");
+    v("home_dwell_s", home_dwell_s, "s the robot must stay still within home_tolerance of home before COMPLETED");
+    v("home_still_distance", home_still_distance, "m; the pose moving less than this during the dwell counts as still");
+    v("home_still_heading_deg", home_still_heading_deg, "deg; the heading turning less than this counts as still");
   }
 };
 
@@ -111,6 +118,8 @@ class ExplorationStateMachine {
   int targets_visited() const { return static_cast<int>(visited_.size()); }
   int64_t dropped_poses() const { return dropped_poses_; }
   const std::vector<Frontier>& last_frontiers() const { return frontiers_; }
+  /// How long the pose has been still (within home_still_distance / _heading_deg), s.
+  double still_for_s(int64_t now) const;
 
  private:
   enum class Phase { kSelect, kDriving, kScanning };
@@ -147,6 +156,9 @@ class ExplorationStateMachine {
   bool status_sent_ = false;
   int home_attempts_ = 0;
   int64_t dropped_poses_ = 0;
+  std::optional<Pose2D> still_pose_;  // where the robot has been still since still_since_us_
+  int64_t still_since_us_ = 0;
+  bool dwell_logged_ = false;
   std::vector<Point2> visited_;  // targets scanned (or given up)
   std::vector<Frontier> frontiers_;
   std::string failure_reason_;

@@ -123,16 +123,63 @@ TEST(ExplorationStateMachine, StaysInitializingUntilMapAndPose) {
   EXPECT_EQ(m2.dropped_poses(), 1);
 }
 
-TEST(ExplorationStateMachine, KnownMapAtHomeCompletesAtOnceWithEveryStatus) {
+TEST(ExplorationStateMachine, KnownMapAtHomeCompletesOnceStillWithEveryStatus) {
   const OccupancyGrid g = grid_from_rows({"#######", "#.....#", "#.....#", "#.....#", "#.....#", "#.....#", "#######"}, 0.1);
   ExplorationStateMachine m;
-  const ExplorationOutput out = m.update(input_at(0, &g, Pose2D{0.35, 0.35, 0}));
+  ExplorationOutput out = m.update(input_at(0, &g, Pose2D{0.35, 0.35, 0}));
+  EXPECT_EQ(m.state(), ExplorationState::kReturningHome) << "at home, but not yet still for home_dwell_s";
+  const ExplorationOutput later = m.update(input_at(kSecond, nullptr, Pose2D{0.352, 0.35, 0.01}));
   EXPECT_EQ(m.state(), ExplorationState::kCompleted);
+  out.statuses.insert(out.statuses.end(), later.statuses.begin(), later.statuses.end());
   EXPECT_TRUE(has_status(out, ExplorationState::kInitializing, ExplorationStatusCode::kComplete));
   EXPECT_TRUE(has_status(out, ExplorationState::kExploringMap, ExplorationStatusCode::kComplete));
   EXPECT_TRUE(has_status(out, ExplorationState::kReturningHome, ExplorationStatusCode::kComplete));
   EXPECT_TRUE(has_status(out, ExplorationState::kCompleted, ExplorationStatusCode::kComplete));
-  EXPECT_FALSE(out.path.has_value());
+}
+
+TEST(ExplorationStateMachine, CompletesOnlyWhenStoppedAtHome) {
+  const OccupancyGrid g = grid_from_rows({"#########", "#.......#", "#.......#", "#.......#", "#.......#", "#.......#",
+                                          "#.......#", "#.......#", "#########"},
+                                         0.1);
+  ExplorationParams params;
+  params.home_dwell_s = 1.0;
+  ExplorationStateMachine m(params);
+  const Pose2D home{0.45, 0.45, 0.0};
+  m.update(input_at(0, &g, home));
+  ASSERT_EQ(m.state(), ExplorationState::kReturningHome);
+  // Still moving through home (2 cm per 0.1 s, inside the 5 cm tolerance): not completed.
+  int64_t t = 0;
+  for (int i = 0; i < 30; ++i) {
+    t += kSecond / 10;
+    const double dx = 0.02 * ((i % 4) - 1.5);
+    m.update(input_at(t, nullptr, Pose2D{home.x + dx, home.y, 0.0}));
+    ASSERT_EQ(m.state(), ExplorationState::kReturningHome) << "t " << t;
+  }
+  // Turning in place at home: not still either.
+  for (int i = 0; i < 20; ++i) {
+    t += kSecond / 10;
+    m.update(input_at(t, nullptr, Pose2D{home.x, home.y, 0.1 * i}));
+    ASSERT_EQ(m.state(), ExplorationState::kReturningHome);
+  }
+  // Stopped 3 cm from home (pose jitter of a few millimetres): completed after the dwell, not before.
+  const int64_t stopped = t + kSecond / 10;
+  bool completed = false;
+  for (int i = 1; i <= 15 && !completed; ++i) {
+    t += kSecond / 10;
+    m.update(input_at(t, nullptr, Pose2D{home.x + 0.03 + 0.002 * (i % 2), home.y, 1.9}));
+    completed = m.state() == ExplorationState::kCompleted;
+    if (completed) {
+      EXPECT_GE(t - stopped, kSecond);
+    }
+  }
+  EXPECT_TRUE(completed);
+  // Still, but outside the tolerance: not completed.
+  ExplorationStateMachine far(params);
+  far.update(input_at(0, &g, home));
+  for (int64_t u = kSecond / 10; u < 3 * kSecond; u += kSecond / 10) {
+    far.update(input_at(u, nullptr, Pose2D{home.x + 0.08, home.y, 0.0}));
+  }
+  EXPECT_EQ(far.state(), ExplorationState::kReturningHome);
 }
 
 TEST(ExplorationStateMachine, FailsWithAReasonWhenNoFrontierIsReachable) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -174,4 +175,22 @@ TEST(Maze, SeedDeterminesTheMaze) {
   EXPECT_NE(world_to_text(Maze::generate(p).world()), world_to_text(a.world()));
   p.columns = 0;
   EXPECT_THROW(Maze::generate(p), WorldError);
+}
+
+TEST(World, SquareArenaSuitsDriveSquare) {
+  // The README's live recipe: drive_square (1 m, counter-clockwise from (0, 0) facing +x) in
+  // sim/worlds/square_arena.world keeps well clear of every wall.
+  const World w = load_world(std::string(BOTLAB_REPO_DIR) + "/sim/worlds/square_arena.world");
+  const std::vector<std::pair<double, double>> corners = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+  double nearest = 10.0;
+  for (size_t k = 1; k < corners.size(); ++k) {
+    for (int i = 0; i <= 100; ++i) {
+      const double t = i / 100.0;
+      const double x = corners[k - 1].first + t * (corners[k].first - corners[k - 1].first);
+      const double y = corners[k - 1].second + t * (corners[k].second - corners[k - 1].second);
+      nearest = std::min(nearest, w.clearance(x, y, 10.0));
+    }
+  }
+  EXPECT_GT(nearest, 0.5);
+  EXPECT_LT(nearest, 1.0);  // and the walls are in lidar view
 }

@@ -176,7 +176,9 @@ motion:
     window_s: 1.5
     min_odometry_distance: 0.15   # m
     min_odometry_rotation: 0.6    # rad
-    min_evidence: 0.015           # m, scans fit "did not move" this much better than "moved as odometry says"
+    inlier_distance: 0.03         # m, a new scan point this near an old one fits
+    min_still_inliers: 0.8        # share of the scan fitting "did not move"
+    min_evidence: 0.25            # ... minus the share fitting "moved as the odometry says"
     max_gyro_fraction: 0.25
     hold_s: 2.0                   # s stopped after a detection
 

@@ -49,8 +49,8 @@ void StuckDetector::on_gyro(double wz, int64_t utime) {
   while (gyro_.size() > 2 && gyro_.back().t - gyro_[1].t > us(params_.window_s * 2)) gyro_.pop_front();
 }
 
-double StuckDetector::match_error(const std::vector<Point2>& before, const std::vector<Point2>& now,
-                                  const Pose2D& motion, double cap) {
+double StuckDetector::inlier_share(const std::vector<Point2>& before, const std::vector<Point2>& now,
+                                   const Pose2D& motion, double tolerance) {
   if (before.size() < 20 || now.size() < 20) return -1.0;
   // A static point p seen from the first pose appears at motion^-1 * p from the second.
   const Pose2D inv = inverse(motion);
@@ -58,17 +58,18 @@ double StuckDetector::match_error(const std::vector<Point2>& before, const std::
   std::vector<Point2> moved;
   moved.reserve(before.size());
   for (const Point2& p : before) moved.push_back({inv.x + c * p.x - s * p.y, inv.y + s * p.x + c * p.y});
-  double sum = 0.0;
-  const double cap2 = cap * cap;
+  const double tol2 = tolerance * tolerance;
+  int64_t inliers = 0;
   for (const Point2& q : now) {
-    double best = cap2;
     for (const Point2& p : moved) {
       const double dx = p.x - q.x, dy = p.y - q.y;
-      best = std::min(best, dx * dx + dy * dy);
+      if (dx * dx + dy * dy <= tol2) {
+        ++inliers;
+        break;
+      }
     }
-    sum += std::sqrt(best);
   }
-  return sum / static_cast<double>(now.size());
+  return static_cast<double>(inliers) / static_cast<double>(now.size());
 }
 
 bool StuckDetector::on_scan(const std::vector<Point2>& points, int64_t utime) {
@@ -87,11 +88,13 @@ bool StuckDetector::on_scan(const std::vector<Point2>& points, int64_t utime) {
   const double turned = o1.turn - o0.turn;
   last_odom_distance_ = moved;
   if (moved < params_.min_odometry_distance && turned < params_.min_odometry_rotation) return false;
-  const double e_still = match_error(first.points, scans_.back().points, Pose2D{});
-  const double e_moved = match_error(first.points, scans_.back().points, relative(o0.p, o1.p));
-  if (e_still < 0.0 || e_moved < 0.0) return false;
-  last_evidence_ = e_moved - e_still;
-  if (last_evidence_ <= params_.min_evidence) return false;
+  const double f_still = inlier_share(first.points, scans_.back().points, Pose2D{}, params_.inlier_distance);
+  const double f_moved =
+      inlier_share(first.points, scans_.back().points, relative(o0.p, o1.p), params_.inlier_distance);
+  if (f_still < 0.0 || f_moved < 0.0) return false;
+  last_still_ = f_still;
+  last_evidence_ = f_still - f_moved;
+  if (f_still < params_.min_still_inliers || last_evidence_ < params_.min_evidence) return false;
   if (turned >= params_.min_odometry_rotation && gyro_.size() >= 2 && gyro_.front().t <= first.t) {
     const double gyro_turn = std::abs(at_or_before(gyro_, utime).angle - at_or_before(gyro_, first.t).angle);
     if (gyro_turn >= params_.max_gyro_fraction * turned && moved < params_.min_odometry_distance) return false;

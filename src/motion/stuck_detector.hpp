@@ -3,11 +3,11 @@
 // show no motion, as when the robot is pinned against a wall. Over the last window_s the odometry
 // moved at least min_odometry_distance (or turned min_odometry_rotation); the scan at the window's
 // start is compared with the newest under two hypotheses: "did not move" (as it is) and "moved as
-// the odometry says" (moved by the odometry's motion). The mean distance of each new point to the
-// nearest old point (capped at 0.2 m) is e_still and e_moved. The scans show no motion when
-// e_moved - e_still exceeds min_evidence: the scene matches standing still clearly better. (A
-// featureless corridor fits both hypotheses alike and never counts as stuck: the lidar cannot tell
-// there.) When the odometry turned, the gyro must also have turned less than max_gyro_fraction of
+// the odometry says" (moved by the odometry's motion). Under each, the share of new points within
+// inlier_distance of an old point is f_still and f_moved. The scans show no motion when the scene
+// repeats (f_still >= min_still_inliers) and fits standing still clearly better (f_still - f_moved
+// >= min_evidence); newly seen space lowers both alike. (A featureless corridor fits both
+// hypotheses alike and never counts as stuck: the lidar cannot tell there.) When the odometry turned, the gyro must also have turned less than max_gyro_fraction of
 // it. Then the robot is stuck: the caller stops it for hold_s (stop_active) and reports; the
 // histories start over.
 #include <cstdint>
@@ -24,7 +24,9 @@ struct StuckParams {
   double window_s = 1.5;
   double min_odometry_distance = 0.15;  // m
   double min_odometry_rotation = 0.6;   // rad
-  double min_evidence = 0.015;          // m, e_moved - e_still above this: the scans show no motion
+  double inlier_distance = 0.03;        // m
+  double min_still_inliers = 0.8;       // share of new points that fit "did not move"
+  double min_evidence = 0.25;           // f_still - f_moved at least this
   double max_gyro_fraction = 0.25;
   double hold_s = 2.0;                  // s the robot is stopped after a detection
 
@@ -34,8 +36,9 @@ struct StuckParams {
     v("window_s", window_s, "s of history compared");
     v("min_odometry_distance", min_odometry_distance, "m the odometry must move in the window to judge");
     v("min_odometry_rotation", min_odometry_rotation, "rad the odometry must turn in the window to judge");
-    v("min_evidence", min_evidence,
-      "m; mean nearest-point error 'moved as odometry says' minus 'did not move' above this = the scans show no motion");
+    v("inlier_distance", inlier_distance, "m; a new scan point this near an old one fits");
+    v("min_still_inliers", min_still_inliers, "share of new points fitting 'did not move' needed for 'no motion'");
+    v("min_evidence", min_evidence, "share fitting 'did not move' minus share fitting 'moved as odometry says' needed");
     v("max_gyro_fraction", max_gyro_fraction, "gyro turn below this fraction of the odometry's = no rotation");
     v("hold_s", hold_s, "s the robot is held stopped after stuck is detected");
   }
@@ -57,14 +60,15 @@ class StuckDetector {
   int64_t detections() const { return detections_; }
   /// The figures of the last judged window (for the log).
   double last_odometry_distance() const { return last_odom_distance_; }
-  /// e_moved - e_still of the last judged window (m).
+  /// f_still - f_moved and f_still of the last judged window.
   double last_evidence() const { return last_evidence_; }
+  double last_still_inliers() const { return last_still_; }
 
-  /// Mean distance from each of `now` to the nearest of `before` moved by `motion` (the robot's
-  /// motion between the two scans, in the first scan's frame), each capped at `cap`; -1 when
-  /// either has fewer than 20 points.
-  static double match_error(const std::vector<Point2>& before, const std::vector<Point2>& now, const Pose2D& motion,
-                            double cap = 0.2);
+  /// Share of `now` within `tolerance` of a point of `before` moved by `motion` (the robot's
+  /// motion between the two scans, in the first scan's frame); -1 when either has fewer than 20
+  /// points.
+  static double inlier_share(const std::vector<Point2>& before, const std::vector<Point2>& now, const Pose2D& motion,
+                             double tolerance);
 
  private:
   void reset();
@@ -79,6 +83,7 @@ class StuckDetector {
   int64_t detections_ = 0;
   double last_odom_distance_ = 0.0;
   double last_evidence_ = 0.0;
+  double last_still_ = 0.0;
 };
 
 }  // namespace botlab::motion

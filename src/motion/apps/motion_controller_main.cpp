@@ -66,9 +66,10 @@ int main(int argc, char** argv) {
       have_scan = true;
       ++scans;
       if (stuck.on_scan(scan, now)) {
-        spdlog::warn("stuck: the wheels moved {:.2f} m but the LIDAR scans show no motion (evidence {:.3f} m): "
-                     "stopping for {} s ({} detections)",
-                     stuck.last_odometry_distance(), stuck.last_evidence(), params.stuck.hold_s, stuck.detections());
+        spdlog::warn("stuck: the wheels moved {:.2f} m but the LIDAR scans show no motion ({:.0f} % of the scan fits "
+                     "standing still, {:.0f} % fewer the odometry's motion): stopping for {} s ({} detections)",
+                     stuck.last_odometry_distance(), 100.0 * stuck.last_still_inliers(), 100.0 * stuck.last_evidence(),
+                     params.stuck.hold_s, stuck.detections());
       }
     });
     bus.subscribe<mbot_lcm_msgs::mbot_imu_t>(channels::kImu, [&](const mbot_lcm_msgs::mbot_imu_t& m) {

@@ -29,6 +29,7 @@ add_subdirectory(src/planning)
 add_subdirectory(src/motion)
 add_subdirectory(src/vision)
 add_subdirectory(sim)
+add_subdirectory(src/competition)
 add_subdirectory(src/logtools)
 
 if(BOTLAB_BUILD_TESTS)

@@ -1,6 +1,6 @@
 add_subdirectory(lcmtypes)
 add_subdirectory(common)
-foreach(area firmware slam planning motion vision sim logtools config system)
+foreach(area firmware slam planning motion vision sim competition logtools config system)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -31,6 +31,7 @@ CircuitResult circuit_loops(const std::vector<Point2>& circuit, int loops, const
       if (++r.loops_done == loops) break;
     }
   }
+  r.next_waypoint = per_loop[next];
   return r;
 }
 

@@ -20,6 +20,7 @@ struct CircuitResult {
   double start_s = -1.0;            // when the robot first moved (trajectory time, s)
   std::vector<double> loop_times_s;  // duration of each finished loop
   double duration_s = -1.0;         // start -> end of the last finished loop (-1: none finished)
+  Point2 next_waypoint;             // the waypoint not (yet) passed when the trajectory ended
 };
 
 CircuitResult circuit_loops(const std::vector<Point2>& circuit, int loops, const std::vector<StampedPose>& trajectory,

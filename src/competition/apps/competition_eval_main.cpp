@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   std::string task, log_path, truth_path, out_dir;
   sim::MazeParams maze;
   int loops = 2;
+  double waypoint_radius = 0.3;  // about half a tile: the robot went through the tile
   int64_t collisions = -1;
   std::vector<std::string> statuses;
   app.add_option("--task", task, "speed-run or maze-explorer")->required()->check(CLI::IsMember({"speed-run", "maze-explorer"}));
@@ -57,6 +58,8 @@ int main(int argc, char** argv) {
   app.add_option("--rows", maze.rows, "maze tiles along y");
   app.add_option("--openings", maze.extra_openings, "maze extra openings (sim.maze.extra_openings)");
   app.add_option("--loops", loops, "speed run: loops of the circuit")->check(CLI::Range(1, 100));
+  app.add_option("--waypoint-radius", waypoint_radius,
+                 "speed run: a circuit waypoint (tile centre) counts as passed this near (m)");
   app.add_option("--collisions", collisions, "collisions counted by mbot_sim (-1 = unknown)");
   app.add_option("--status", statuses, "a process's exit status, name=code (repeatable)");
   CLI11_PARSE(app, argc, argv);
@@ -92,12 +95,14 @@ int main(int argc, char** argv) {
   const double max_slam_deg = slam_err.rotation.count > 0 ? slam_err.rotation.max * 180.0 / std::numbers::pi : -1.0;
   if (task == "speed-run") {
     const sim::Maze m = sim::Maze::generate(maze);
-    const competition::CircuitResult c = competition::circuit_loops(m.circuit(), loops, run.true_path);
+    const competition::CircuitResult c = competition::circuit_loops(m.circuit(), loops, run.true_path, waypoint_radius);
     completed = c.loops_done == loops;
     duration = c.duration_s;
     j["loops"] = loops;
     j["loops_done"] = c.loops_done;
     j["waypoints_passed"] = c.waypoints_passed;
+    j["waypoints_per_loop"] = m.circuit().size() - 1;
+    if (!completed) j["next_waypoint"] = {c.next_waypoint.x, c.next_waypoint.y};
     j["loop_times_s"] = c.loop_times_s;
     if (!completed) missed.push_back("loops");
     if (!(duration >= 0.0 && duration <= 30.0 * loops)) missed.push_back("duration <= 30 s a loop");

@@ -32,6 +32,7 @@ add_subdirectory(src/evaluation)
 add_subdirectory(src/motion)
 add_subdirectory(src/vision)
 add_subdirectory(sim)
+add_subdirectory(src/competition)
 add_subdirectory(src/logtools)
 add_subdirectory(src/rplidar)
 add_subdirectory(robot)   # install: data, systemd units, udev rules

@@ -18,6 +18,8 @@
 #include "common/plausibility.hpp"
 #include "common/pose2d.hpp"
 #include "motion/carrot_controller.hpp"
+#include "motion/safety_layer.hpp"
+#include "motion/stuck_detector.hpp"
 
 namespace botlab::motion {
 
@@ -26,6 +28,8 @@ struct MotionNodeParams {
   double command_rate_hz = 25.0;
   double slam_pose_timeout_s = 0.5;  // older SLAM poses fall back to odometry
   PlausibleLimits plausible;          // poses and waypoints outside are rejected
+  SafetyParams safety;  // applied by mbot_motion_controller to every command (motion/safety_layer.hpp)
+  StuckParams stuck;    // motion/stuck_detector.hpp
 
   template <class V>
   void visit(V& v) {
@@ -33,6 +37,8 @@ struct MotionNodeParams {
     v.section("plausible", plausible);
     v("command_rate_hz", command_rate_hz, "MBOT_VEL_CMD publishing rate (Hz)");
     v("slam_pose_timeout_s", slam_pose_timeout_s, "use odometry when SLAM_POSE is older than this (s)");
+    v.section("safety", safety);
+    v.section("stuck", stuck);
   }
 };
 

@@ -7,6 +7,16 @@ include(GoogleTest)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
+# `cmake --build B --target botlab_unit_tests` builds exactly what `ctest -L unit` runs (the
+# sanitizer job in CI builds only that). botlab_unit_test_needs(targets...) adds the programs a
+# unit-labelled add_test() runs.
+if(NOT TARGET botlab_unit_tests)
+  add_custom_target(botlab_unit_tests)
+endif()
+function(botlab_unit_test_needs)
+  add_dependencies(botlab_unit_tests ${ARGN})
+endfunction()
+
 function(botlab_add_test name)
   cmake_parse_arguments(ARG "SERIAL" "LABEL;TIMEOUT" "SOURCES;DEPS" ${ARGN})
   if(NOT ARG_LABEL)
@@ -16,6 +26,9 @@ function(botlab_add_test name)
     set(ARG_TIMEOUT 300)
   endif()
   add_executable(${name} ${ARG_SOURCES})
+  if(ARG_LABEL STREQUAL "unit")
+    add_dependencies(botlab_unit_tests ${name})
+  endif()
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/support/
   target_compile_definitions(${name} PRIVATE

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs botlab's Debian packages (only those missing), then configures and builds botlab
 # (Release, out of tree in build/). Works as root on a fresh Debian 12 machine and with sudo on a
-# robot. Usage: scripts/setup.sh [--build-dir DIR] [--sanitize] [--no-build]
+# robot. Usage: scripts/setup.sh [--build-dir DIR] [--sanitize] [--no-build] [--target T]
+# (--target: build only T, e.g. botlab_unit_tests: what `ctest -L unit` runs)
 # Environment: BOTLAB_WERROR=ON configures the build with -Werror (CI does; OFF turns it off again).
 set -euo pipefail
 
@@ -9,11 +10,13 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="$ROOT/build"
 SANITIZE=OFF
 DO_BUILD=1
+TARGET=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --build-dir) BUILD_DIR="$2"; shift 2 ;;
     --sanitize) SANITIZE=ON; shift ;;
     --no-build) DO_BUILD=0; shift ;;
+    --target) TARGET=(--target "$2"); shift 2 ;;
     *) echo "setup.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -56,4 +59,4 @@ if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
 else
   cmake -S "$ROOT" -B "$BUILD_DIR" "${OPTIONS[@]}" >/dev/null
 fi
-cmake --build "$BUILD_DIR" --parallel "$(nproc)"
+cmake --build "$BUILD_DIR" --parallel "$(nproc)" "${TARGET[@]}"

@@ -8,6 +8,7 @@ foreach(program mbot_slam exploration motion_planning_server mbot_motion_control
   add_test(NAME config_accepted_by_${program}
     COMMAND ${program} --config ${PROJECT_SOURCE_DIR}/config/botlab.yaml --dump-config)
   set_tests_properties(config_accepted_by_${program} PROPERTIES LABELS unit)
+  botlab_unit_test_needs(${program})
 endforeach()
 
 # scripts/explore_sim.sh's closed-loop settings (config/closed_loop.yaml) reach each program.
@@ -20,4 +21,5 @@ foreach(pair "mbot_slam|likelihood_scale: 1\n *localization_likelihood_scale"
   add_test(NAME closed_loop_config_reaches_${program}
     COMMAND ${program} --config ${PROJECT_SOURCE_DIR}/config/closed_loop.yaml --dump-config)
   set_tests_properties(closed_loop_config_reaches_${program} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${expected}")
+  botlab_unit_test_needs(${program})
 endforeach()

@@ -6,4 +6,5 @@ if(Python3_Interpreter_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_fingerprints.py
             ${BOTLAB_LCM_PYTHON_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/fingerprints.txt)
   set_tests_properties(lcmtypes_python_fingerprints PROPERTIES LABELS unit)
+  botlab_unit_test_needs(botlab_lcmtypes_gen)
 endif()

@@ -6,6 +6,7 @@ botlab_add_test(rplidar_config_test SOURCES rplidar_config_test.cpp DEPS botlab_
 add_test(NAME config_accepted_by_rplidar_driver
   COMMAND rplidar_driver --config ${PROJECT_SOURCE_DIR}/config/botlab.yaml --dump-config)
 set_tests_properties(config_accepted_by_rplidar_driver PROPERTIES LABELS unit)
+botlab_unit_test_needs(rplidar_driver)
 
 botlab_add_test(robot_install_test SOURCES robot_install_test.cpp LABEL integration TIMEOUT 120)
 target_compile_definitions(robot_install_test PRIVATE BOTLAB_BUILD_DIR="${PROJECT_BINARY_DIR}"

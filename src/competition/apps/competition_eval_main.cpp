@@ -20,7 +20,7 @@
 #include "common/grid_image.hpp"
 #include "common/map_file.hpp"
 #include "competition/score.hpp"
-#include "planning/closed_loop_eval.hpp"
+#include "evaluation/closed_loop_eval.hpp"
 #include "sim/maze.hpp"
 #include "slam/evaluation.hpp"
 
@@ -64,14 +64,14 @@ int main(int argc, char** argv) {
   app.add_option("--status", statuses, "a process's exit status, name=code (repeatable)");
   CLI11_PARSE(app, argc, argv);
 
-  planning::RunSummary run;
+  evaluation::RunSummary run;
   OccupancyGrid truth;
-  planning::RunEvaluation ev;
+  evaluation::RunEvaluation ev;
   bool truncated = false;
   try {
     truth = load_map_file(truth_path);
-    run = planning::summarize_log(log_path, &truncated, 1);
-    ev = planning::evaluate_run(run, truth);
+    run = evaluation::summarize_log(log_path, &truncated, 1);
+    ev = evaluation::evaluate_run(run, truth);
   } catch (const std::exception& e) {
     fmt::print(stderr, "competition_eval: {}\n", e.what());
     return 2;

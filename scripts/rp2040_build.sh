@@ -1,26 +1,41 @@
 #!/usr/bin/env bash
-# Cross-compiles the portable firmware (firmware/control, firmware/protocol, firmware/rp2040) for
-# the RP2040's Cortex-M0+ with Debian's bare-metal toolchain: no exceptions, no RTTI, no heap.
-# Links a test image for the RP2040 memory map, prints its code and RAM size, checks that nothing
-# in it can allocate, and - when qemu-arm is installed - runs its code under qemu-arm's
-# instruction trace and estimates the cycles of one control tick from the executed instructions.
+# Cross-compiles the portable firmware (firmware/control, firmware/protocol) and the board layer
+# (firmware/rp2040) for the RP2040's Cortex-M0+ with Debian's bare-metal toolchain: -Os, no
+# exceptions, no RTTI, no heap. Then:
+#   1. links an image for the RP2040 memory map (firmware/rp2040/rp2040.ld) and prints
+#      arm-none-eabi-size's text/data/bss;
+#   2. proves there is no heap and no exception/RTTI machinery: the image is linked without any
+#      sbrk (so anything that pulls in malloc fails to link) and its symbol table must not contain
+#      an allocator, operator new/delete, the exception runtime or typeinfo; a negative control
+#      (the same link plus one `new`) must be caught, so the check cannot pass vacuously;
+#   3. when qemu-arm is installed (Debian package qemu-user): runs the same firmware objects under
+#      qemu-arm's per-instruction trace and estimates Cortex-M0+ cycles per control tick
+#      (scripts/rp2040_cycles.py).
+# Prints "rp2040_build: OK" at the end only when every step passed; exits non-zero otherwise.
 #
-# Needs: gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib (about 410 MB to
-# download, 2.3 GB installed), liblcm-bin (lcm-gen); optional: qemu-user (cycle estimate).
-# Usage: scripts/rp2040_build.sh [--out DIR] [--install]   (--install: apt-get the toolchain)
-# Exit 77 when the toolchain is missing (ctest reports the test as skipped).
+# Needs: gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib, liblcm-bin
+# (lcm-gen), python3; optional: qemu-user (cycle estimate). scripts/setup.sh installs them all.
+# Usage: scripts/rp2040_build.sh [--install] [--require-cycles] [OUTDIR]   (default build-rp2040)
+#   --install          apt-get the toolchain first
+#   --require-cycles   fail (instead of skipping the estimate) when qemu-arm is missing
+# Exit 77 when the toolchain is missing (ctest then reports the test as skipped).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 OUT="$ROOT/build-rp2040"
 INSTALL=0
+REQUIRE_CYCLES=0
 while [ $# -gt 0 ]; do
   case "$1" in
-    --out) OUT="$2"; shift 2 ;;
     --install) INSTALL=1; shift ;;
-    *) echo "rp2040_build.sh: unknown option $1" >&2; exit 2 ;;
+    --require-cycles) REQUIRE_CYCLES=1; shift ;;
+    -*) echo "rp2040_build.sh: unknown option $1" >&2; exit 2 ;;
+    *) OUT="$1"; shift ;;
   esac
 done
+mkdir -p "$OUT"
+OUT="$(cd "$OUT" && pwd)"
+
 TOOLCHAIN=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib)
 if [ "$INSTALL" -eq 1 ] && ! command -v arm-none-eabi-g++ >/dev/null 2>&1; then
   if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
@@ -31,94 +46,101 @@ if ! command -v arm-none-eabi-g++ >/dev/null 2>&1; then
   echo "rp2040_build.sh: arm-none-eabi-g++ not found; install ${TOOLCHAIN[*]} (or pass --install)" >&2
   exit 77
 fi
-command -v lcm-gen >/dev/null || { echo "rp2040_build.sh: lcm-gen not found (liblcm-bin)" >&2; exit 77; }
+command -v lcm-gen >/dev/null 2>&1 || { echo "rp2040_build.sh: lcm-gen not found (liblcm-bin)" >&2; exit 77; }
 
-CXX=arm-none-eabi-g++
+# The machine may be shared with a long build: compile at the lowest priority, one file at a time.
+CXX=(nice -n 19 arm-none-eabi-g++)
 mkdir -p "$OUT/gen" "$OUT/include" "$OUT/obj"
 # The message types the firmware uses (fixed-size fields only), generated like the host build does.
 lcm-gen --cpp --cpp-hpath "$OUT/gen" "$ROOT"/lcmtypes/*.lcm >/dev/null
-# Only LCM's header-only core types, not the host's whole /usr/include.
-ln -sfn "$(dirname "$(echo '#include <lcm/lcm_coretypes.h>' | cpp -H -o /dev/null 2>&1 | awk '/lcm_coretypes.h/{print $2; exit}')")" "$OUT/include/lcm"
+# Only LCM's header-only core types (lcm_coretypes.h), not the host's whole /usr/include.
+coretypes="$(echo '#include <lcm/lcm_coretypes.h>' | cpp -H -o /dev/null 2>&1 | awk '/lcm_coretypes.h/ && !found {print $2; found = 1}')"
+[ -f "$coretypes" ] || { echo "rp2040_build.sh: lcm/lcm_coretypes.h not found (liblcm-dev)" >&2; exit 1; }
+rm -rf "$OUT/include/lcm"
+mkdir -p "$OUT/include/lcm"
+cp "$coretypes" "$OUT/include/lcm/"
 
 ARCH=(-mcpu=cortex-m0plus -mthumb -mfloat-abi=soft)
-# -Wno-format: int32_t is long here; calibration.cpp prints int32_t fields with %d (harmless: both
-# are 32 bits on the RP2040; fix the format in the firmware to drop this).
-CXXFLAGS=("${ARCH[@]}" -std=c++20 -O2 -g -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti
+CXXFLAGS=("${ARCH[@]}" -std=c++20 -Os -g -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti
           -fno-threadsafe-statics -fno-unwind-tables -fno-asynchronous-unwind-tables
-          -Wall -Wextra -Wno-psabi -Wno-format -I"$ROOT" -isystem "$OUT/gen" -isystem "$OUT/include")
+          -Wall -Wextra -Werror -Wno-psabi -I"$ROOT" -isystem "$OUT/gen" -isystem "$OUT/include")
+# The portable firmware (control + protocol codec + firmware link) and the board layer.
 SOURCES=(firmware/control/kinematics.cpp firmware/control/pid.cpp firmware/control/calibration.cpp
          firmware/control/line_fit.cpp firmware/control/wheel_controller.cpp firmware/control/odometry.cpp
          firmware/control/firmware.cpp firmware/protocol/frame.cpp firmware/protocol/messages.cpp
-         firmware/protocol/firmware_link.cpp firmware/rp2040/board.cpp firmware/rp2040/test_image.cpp)
-SUPPORT=firmware/rp2040/libc_support.cpp  # heap-free snprintf, trapping libstdc++ error paths
-
-compile() {  # variant extra-flags...
-  local variant="$1"; shift
-  local objs=()
-  for src in "${SOURCES[@]}"; do
-    local obj="$OUT/obj/$variant/${src//\//_}.o"
-    mkdir -p "$(dirname "$obj")"
-    "$CXX" "${CXXFLAGS[@]}" "$@" -c "$ROOT/$src" -o "$obj"
-    objs+=("$obj")
-  done
-  echo "${objs[@]}"
-}
+         firmware/protocol/firmware_link.cpp firmware/rp2040/board.cpp
+         firmware/rp2040/libc_support.cpp)  # heap-free snprintf, trapping libstdc++ error paths
+LIBS=(-Wl,--start-group -lstdc++ -lc -lm -lgcc -Wl,--end-group)
 
 t0=$(date +%s)
-# 1. The image for the RP2040's memory map: our start-up, newlib-nano, no system calls, no heap.
-read -r -a OBJS <<<"$(compile image)"
-"$CXX" "${CXXFLAGS[@]}" -c "$ROOT/firmware/rp2040/startup.cpp" -o "$OUT/obj/image/startup.o"
-"$CXX" "${CXXFLAGS[@]}" -c "$ROOT/$SUPPORT" -o "$OUT/obj/image/support.o"
-"$CXX" "${ARCH[@]}" -nostartfiles --specs=nano.specs -Wl,--gc-sections -Wl,-Map="$OUT/rp2040_test_image.map" \
-  -T "$ROOT/firmware/rp2040/rp2040.ld" "$OUT/obj/image/startup.o" "$OUT/obj/image/support.o" "${OBJS[@]}" -Wl,--start-group -lstdc++ -lc -lm -lgcc -Wl,--end-group \
-  -o "$OUT/rp2040_test_image.elf"
-echo "== RP2040 test image (Cortex-M0+, -O2, newlib-nano): $OUT/rp2040_test_image.elf"
-python3 - "$OUT/rp2040_test_image.elf" <<'PY'
-import subprocess, sys
-elf = sys.argv[1]
-sec = {}
-for line in subprocess.run(["arm-none-eabi-size", "-A", elf], capture_output=True, text=True).stdout.splitlines():
-    f = line.split()
-    if len(f) >= 2 and f[0].startswith(".") and f[1].isdigit():
-        sec[f[0]] = int(f[1])
-code = sec.get(".text", 0) + sec.get(".ARM.exidx", 0) + sec.get(".data", 0)
-ram = sec.get(".data", 0) + sec.get(".bss", 0)
-print(f"code (flash): {code} bytes of 2 MB   RAM: {ram} bytes of 264 KB (.data {sec.get('.data', 0)} + .bss {sec.get('.bss', 0)}) + {sec.get('.stack', 0)} stack")
-syms = []
-for line in subprocess.run(["arm-none-eabi-nm", "-C", "-S", "--size-sort", elf], capture_output=True, text=True).stdout.splitlines():
-    f = line.split(maxsplit=3)
-    if len(f) == 4 and f[2] in "tTbBdD":
-        syms.append((int(f[1], 16), f[2], f[3]))
-print("largest code:", ", ".join(f"{n} ({sz})" for sz, t, n in sorted([s for s in syms if s[1] in 'tT'], reverse=True)[:6]))
-print("largest RAM: ", ", ".join(f"{n} ({sz})" for sz, t, n in sorted([s for s in syms if s[1] in 'bBdD'], reverse=True)[:4]))
-PY
+OBJS=()
+for src in "${SOURCES[@]}"; do
+  obj="$OUT/obj/${src//\//_}.o"
+  "${CXX[@]}" "${CXXFLAGS[@]}" -c "$ROOT/$src" -o "$obj"
+  OBJS+=("$obj")
+done
+"${CXX[@]}" "${CXXFLAGS[@]}" -c "$ROOT/firmware/rp2040/startup.cpp" -o "$OUT/obj/startup.o"
+"${CXX[@]}" "${CXXFLAGS[@]}" -c "$ROOT/firmware/rp2040/test_image.cpp" -o "$OUT/obj/test_image.o"
 
-# 2. Nothing may allocate: no allocator and no exception machinery may be linked in.
-forbidden='^(malloc|_malloc_r|calloc|realloc|_sbrk|_sbrk_r|__cxa_allocate_exception|__cxa_throw|__gxx_personality_v0)$'
-if arm-none-eabi-nm "$OUT/rp2040_test_image.elf" | awk '{print $NF}' | grep -E "$forbidden"; then
-  echo "FAIL: the image links an allocator or exception support (above)" >&2
+# 1. The image for the RP2040's memory map: our start-up, newlib-nano, no system calls (no
+# nosys.specs: there is no _sbrk, so a heap cannot be linked), garbage-collected sections.
+link_image() {  # output extra-objects...
+  local elf="$1"; shift
+  "${CXX[@]}" "${ARCH[@]}" -nostartfiles --specs=nano.specs -Wl,--gc-sections -Wl,-Map="${elf%.elf}.map" \
+    -T "$ROOT/firmware/rp2040/rp2040.ld" "$OUT/obj/startup.o" "$OUT/obj/test_image.o" "${OBJS[@]}" "$@" \
+    "${LIBS[@]}" -o "$elf"
+}
+ELF="$OUT/rp2040_firmware.elf"
+link_image "$ELF"
+echo "== RP2040 image (Cortex-M0+, -Os, -fno-exceptions -fno-rtti, newlib-nano): $ELF"
+arm-none-eabi-size "$ELF"
+read -r text data bss _ < <(arm-none-eabi-size "$ELF" | awk 'NR==2')
+echo "rp2040 size: text=$text data=$data bss=$bss bytes (flash $((text + data)) of 2097152, static RAM $((data + bss)) of 270336)"
+arm-none-eabi-nm -C -S -t d --size-sort "$ELF" | awk '$3 ~ /^[tT]$/' | tail -n 6 | sort -k2,2nr |
+  awk '{sub(/\(.*/, "", $4); s = s sprintf("%s%s %d", NR > 1 ? ", " : "", $4, $2)} END {print "largest functions (bytes): " s}'
+
+# 2. No heap, no exceptions, no RTTI in the linked image.
+forbidden='^(malloc|_malloc_r|calloc|_calloc_r|realloc|_realloc_r|free|_free_r|_sbrk|_sbrk_r|sbrk|_Znw.*|_Zna.*|_Zdl.*|_Zda.*|__cxa_allocate_exception|__cxa_throw|__cxa_begin_catch|__cxa_rethrow|__gxx_personality_v0|_Unwind_Resume|_Unwind_RaiseException|__dynamic_cast|_ZTI.*|_ZTS.*)$'
+check_symbols() {  # elf -> prints the forbidden symbols it defines or references, if any
+  arm-none-eabi-nm "$1" | awk '{print $NF}' | grep -E "$forbidden" || true
+}
+bad="$(check_symbols "$ELF")"
+if [ -n "$bad" ]; then
+  echo "FAIL: the image links an allocator, exception or RTTI support:" $bad >&2
   exit 1
 fi
-echo "no heap: no allocator (malloc, sbrk) or exception support linked; operator new is a counting trap"
+# Negative control: one object that calls operator new must fail to link (no _sbrk) or be caught.
+printf 'int* botlab_leak() { return new int(1); }\n' > "$OUT/obj/heap_probe.cpp"
+"${CXX[@]}" "${CXXFLAGS[@]}" -c "$OUT/obj/heap_probe.cpp" -o "$OUT/obj/heap_probe.o"
+if link_image "$OUT/heap_probe.elf" -Wl,--undefined=_Z11botlab_leakv "$OUT/obj/heap_probe.o" >"$OUT/heap_probe.log" 2>&1; then
+  [ -n "$(check_symbols "$OUT/heap_probe.elf")" ] || {
+    echo "FAIL: the heap check missed a deliberate operator new (negative control)" >&2; exit 1; }
+  probe="linked but caught by the symbol check"
+else
+  grep -q "sbrk" "$OUT/heap_probe.log" || {
+    echo "FAIL: the negative control failed to link for another reason:" >&2; cat "$OUT/heap_probe.log" >&2; exit 1; }
+  probe="fails to link: undefined _sbrk"
+fi
+echo "no heap: none of malloc/free/sbrk, operator new/delete, __cxa_throw, unwinder or typeinfo in the image" \
+     "(negative control with one 'new int': $probe)"
 
-# 3. Cycle estimate: the same objects under qemu-arm's per-instruction trace. (qemu 7.2's Cortex-M
-# models abort in Linux user mode, so the ARMv6-M code runs on its "max" CPU, which executes it
-# unchanged; the timing comes from the Cortex-M0+ cycle table in scripts/rp2040_cycles.py.)
+# 3. Cycle estimate under qemu-arm.
 if command -v qemu-arm >/dev/null 2>&1; then
-  read -r -a QOBJS <<<"$(compile qemu -DBOTLAB_QEMU_USER)"
-  "$CXX" "${CXXFLAGS[@]}" -c "$ROOT/firmware/rp2040/qemu_start.cpp" -o "$OUT/obj/qemu/start.o"
-  "$CXX" "${CXXFLAGS[@]}" -c "$ROOT/$SUPPORT" -o "$OUT/obj/qemu/support.o"
-  "$CXX" "${ARCH[@]}" -nostartfiles --specs=nano.specs -static -Wl,--gc-sections "$OUT/obj/qemu/start.o" \
-    "$OUT/obj/qemu/support.o" "${QOBJS[@]}" -Wl,--start-group -lstdc++ -lc -lm -lgcc -Wl,--end-group -o "$OUT/rp2040_qemu.elf"
-  echo "== the same code under qemu-arm (Linux user mode, ARMv6-M Thumb instructions):"
-  qemu-arm -cpu max "$OUT/rp2040_qemu.elf"
-  qemu-arm -cpu max -singlestep -d exec,nochain -D "$OUT/trace.log" "$OUT/rp2040_qemu.elf" >/dev/null
-  arm-none-eabi-objdump -d --no-show-raw-insn "$OUT/rp2040_qemu.elf" > "$OUT/rp2040_qemu.dis"
-  mark=$(arm-none-eabi-nm "$OUT/rp2040_qemu.elf" | awk '$3=="botlab_mark"{print $1}')
+  "${CXX[@]}" "${CXXFLAGS[@]}" -DBOTLAB_QEMU_USER -c "$ROOT/firmware/rp2040/test_image.cpp" -o "$OUT/obj/test_image_qemu.o"
+  "${CXX[@]}" "${CXXFLAGS[@]}" -c "$ROOT/firmware/rp2040/qemu_start.cpp" -o "$OUT/obj/qemu_start.o"
+  QELF="$OUT/rp2040_qemu.elf"
+  "${CXX[@]}" "${ARCH[@]}" -nostartfiles --specs=nano.specs -static -Wl,--gc-sections "$OUT/obj/qemu_start.o" \
+    "$OUT/obj/test_image_qemu.o" "${OBJS[@]}" "${LIBS[@]}" -o "$QELF"
+  echo "== the same firmware objects under qemu-arm (Linux user mode, ARMv6-M Thumb code):"
+  qemu-arm -cpu max "$QELF"  # the test image's own checks; non-zero exit = a check failed
+  arm-none-eabi-objdump -d --no-show-raw-insn "$QELF" > "$OUT/rp2040_qemu.dis"
   ticks=$(grep -oE 'kMeasuredTicks = [0-9]+' "$ROOT/firmware/rp2040/test_image.cpp" | awk '{print $3}')
-  python3 "$ROOT/scripts/rp2040_cycles.py" "$OUT/trace.log" "$OUT/rp2040_qemu.dis" "$mark" "$ticks"
-  rm -f "$OUT/trace.log"
+  python3 "$ROOT/scripts/rp2040_cycles.py" --elf "$QELF" --disassembly "$OUT/rp2040_qemu.dis" --ticks "$ticks"
+elif [ "$REQUIRE_CYCLES" -eq 1 ]; then
+  echo "FAIL: qemu-arm not found (apt-get install qemu-user) and --require-cycles was given" >&2
+  exit 1
 else
   echo "cycle estimate: skipped (qemu-arm not installed; apt-get install qemu-user)"
 fi
 echo "rp2040 build: $(( $(date +%s) - t0 )) s"
+echo "rp2040_build: OK"

@@ -55,22 +55,28 @@ std::optional<CalibrationRecord> from_bytes(const uint8_t* data, std::size_t siz
   return r;
 }
 
-std::string validate(const CalibrationRecord& r, int num_motors) {
-  char buf[160];
+bool validate(const CalibrationRecord& r, char* error, std::size_t capacity, int num_motors) {
+  char scratch[1];
+  if (error == nullptr || capacity == 0) {
+    error = scratch;
+    capacity = sizeof scratch;
+  }
+  error[0] = '\0';
   auto bad_float = [&](const char* name, int i, float v, const char* rule) {
-    std::snprintf(buf, sizeof buf, "%s[%d] = %g: must be %s", name, i, static_cast<double>(v), rule);
-    return std::string(buf);
+    std::snprintf(error, capacity, "%s[%d] = %g: must be %s", name, i, static_cast<double>(v), rule);
+    return false;
   };
   if (num_motors < 0 || num_motors > kNumMotorSlots) num_motors = kNumMotorSlots;
   for (int i = 0; i < num_motors; ++i) {
     const auto m = static_cast<std::size_t>(i);
     if (r.motor_polarity[m] != 1 && r.motor_polarity[m] != -1) {
-      std::snprintf(buf, sizeof buf, "motor_polarity[%d] = %d: must be 1 or -1", i, r.motor_polarity[m]);
-      return buf;
+      std::snprintf(error, capacity, "motor_polarity[%d] = %d: must be 1 or -1", i, static_cast<int>(r.motor_polarity[m]));
+      return false;
     }
     if (r.encoder_polarity[m] != 1 && r.encoder_polarity[m] != -1) {
-      std::snprintf(buf, sizeof buf, "encoder_polarity[%d] = %d: must be 1 or -1", i, r.encoder_polarity[m]);
-      return buf;
+      std::snprintf(error, capacity, "encoder_polarity[%d] = %d: must be 1 or -1", i,
+                    static_cast<int>(r.encoder_polarity[m]));
+      return false;
     }
     if (!std::isfinite(r.slope_pos[m]) || !(r.slope_pos[m] > 0.0f)) return bad_float("slope_pos", i, r.slope_pos[m], "> 0");
     if (!std::isfinite(r.itrcpt_pos[m]) || !(r.itrcpt_pos[m] >= 0.0f))
@@ -79,7 +85,7 @@ std::string validate(const CalibrationRecord& r, int num_motors) {
     if (!std::isfinite(r.itrcpt_neg[m]) || !(r.itrcpt_neg[m] <= 0.0f))
       return bad_float("itrcpt_neg", i, r.itrcpt_neg[m], "<= 0");
   }
-  return {};
+  return true;
 }
 
 }  // namespace botlab::firmware

@@ -45,6 +45,14 @@ std::optional<CalibrationRecord> from_bytes(const uint8_t* data, std::size_t siz
 /// slopes > 0 and finite, positive intercept >= 0, negative intercept <= 0. Returns an empty
 /// string when valid, else a message naming the first bad value, e.g.
 /// "slope_neg[1] = -0.02: must be > 0".
-std::string validate(const CalibrationRecord& record, int num_motors = kNumDriveMotors);
+/// Heap-free form (what the firmware uses): true when valid; otherwise false and the message in
+/// `error` (NUL-terminated, truncated to `capacity`). `error` is set to "" when valid.
+bool validate(const CalibrationRecord& record, char* error, std::size_t capacity, int num_motors = kNumDriveMotors);
+/// Host convenience: the message as a string ("" when valid).
+inline std::string validate(const CalibrationRecord& record, int num_motors = kNumDriveMotors) {
+  char buf[160];
+  validate(record, buf, sizeof buf, num_motors);
+  return std::string(buf);
+}
 
 }  // namespace botlab::firmware

@@ -47,11 +47,14 @@ Firmware::Firmware(const FirmwareParams& params, const Geometry& geometry, const
       body_angular_(PidGains{params.body.kp_angular, params.body.ki_angular, params.body.kd_angular,
                              params.body.angular_correction_limit}),
       odometry_(params.odometry.use_gyrodometry, params.odometry.gyrodometry_threshold) {
-  std::string error = validate(calibration_);
-  if (!(geometry_.wheel_radius > 0.0) || !(geometry_.track_width > 0.0) || !(geometry_.encoder_ticks_per_rev > 0.0))
-    error = "geometry: wheel_radius, track_width and encoder_ticks_per_rev must be > 0";
-  status_.calibration_ok = error.empty();
-  std::snprintf(status_.calibration_error, sizeof status_.calibration_error, "%s", error.c_str());
+  // Heap-free: the message goes straight into the status (the RP2040 build links no allocator).
+  bool ok = validate(calibration_, status_.calibration_error, sizeof status_.calibration_error);
+  if (!(geometry_.wheel_radius > 0.0) || !(geometry_.track_width > 0.0) || !(geometry_.encoder_ticks_per_rev > 0.0)) {
+    ok = false;
+    std::snprintf(status_.calibration_error, sizeof status_.calibration_error, "%s",
+                  "geometry: wheel_radius, track_width and encoder_ticks_per_rev must be > 0");
+  }
+  status_.calibration_ok = ok;
 }
 
 bool Firmware::commands_allowed() {

@@ -10,7 +10,8 @@
 //                      interface 0 is the debug console (/dev/mbot_tty)
 //   load_calibration() the 72-byte calibration record from the FRAM (I2C)
 // ControlLoop is the main loop's body: one tick() per control period (nominally 220 Hz).
-// No heap, no exceptions, no RTTI (the RP2040 build checks; scripts/rp2040_build.sh).
+// No heap, no exceptions, no RTTI (scripts/rp2040_build.sh checks the linked image).
+// Nothing here implements Board for real hardware yet: the pico-sdk is not packaged for Debian 12.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -22,7 +23,6 @@ namespace botlab::firmware::rp2040 {
 
 class Board {
  public:
-  virtual ~Board() = default;
   virtual uint64_t time_us() = 0;
   virtual void read_encoders(std::array<int64_t, kNumMotorSlots>& counts) = 0;
   /// Fills `imu` with the latest sample; false while the IMU has none.
@@ -34,6 +34,11 @@ class Board {
   virtual std::size_t usb_write(const uint8_t* data, std::size_t n) = 0;
   /// false: no valid record stored (the firmware then refuses to drive).
   virtual bool load_calibration(CalibrationRecord& record) = 0;
+
+ protected:
+  // Not virtual and not public: boards are static objects, never deleted through a Board*, so no
+  // deleting destructor (and no reference to operator delete) ends up in the image.
+  ~Board() = default;
 };
 
 struct LoopStats {

@@ -138,3 +138,6 @@ namespace std {
 [[noreturn]] void __throw_bad_array_new_length() { __builtin_trap(); }
 [[noreturn]] void __throw_bad_optional_access() { __builtin_trap(); }
 }  // namespace std
+
+// A pure virtual call (a bug) traps; libsupc++'s version would pull in std::terminate's machinery.
+extern "C" [[noreturn]] void __cxa_pure_virtual() { __builtin_trap(); }

@@ -3,11 +3,10 @@
 // USB). It links the whole control path the Pico runs, so its size is the firmware's size, and
 // under qemu-arm's instruction trace (scripts/rp2040_build.sh, firmware/rp2040/qemu_start.cpp) the code
 // between the two botlab_mark() calls is exactly kMeasuredTicks control ticks.
-// Checks (exit code 0 = all good): calibration accepted, body-velocity mode, telemetry sent, no
-// heap allocation at any time (operator new is replaced by a counter).
+// Checks (exit code 0 = all good): calibration accepted, body-velocity mode, telemetry sent, the
+// robot moved forward. That nothing allocates is checked on the linked image's symbol table.
 #include <cstddef>
 #include <cstdint>
-#include <new>
 
 #include "firmware/control/calibration.hpp"
 #include "firmware/protocol/messages.hpp"
@@ -19,24 +18,8 @@
 extern "C" void botlab_write(const char* s, std::size_t n);
 #endif
 
-namespace {
-volatile uint32_t g_heap_calls = 0;
-}
-
-// Replaceable allocation functions: any heap use is counted (and would be visible in the image as
-// a reference to these symbols).
-void* operator new(std::size_t) {
-  g_heap_calls = g_heap_calls + 1;
-  __builtin_trap();
-}
-void* operator new[](std::size_t) {
-  g_heap_calls = g_heap_calls + 1;
-  __builtin_trap();
-}
-void operator delete(void*) noexcept {}
-void operator delete(void*, std::size_t) noexcept {}
-void operator delete[](void*) noexcept {}
-void operator delete[](void*, std::size_t) noexcept {}
+// No replacement operator new here: the image must not reference any allocation function at all
+// (scripts/rp2040_build.sh fails the build if operator new/delete, malloc or sbrk are linked).
 
 extern "C" __attribute__((noinline)) void botlab_mark(int which) { asm volatile("" : : "r"(which) : "memory"); }
 
@@ -132,13 +115,13 @@ int main() {
   failures += !s.calibration_ok;
   failures += s.mode != DriveMode::kBodyVelocity;
   failures += g_board.written == 0;
-  failures += g_heap_calls != 0;
+  failures += !(g_firmware.odometry_pose().x > 0.0);
 #ifdef BOTLAB_QEMU_USER
   char line[256];
-  const int len = std::snprintf(line, sizeof line, "rp2040 test image: %lld ticks, calibration %s, mode %d, %u telemetry bytes, %u heap allocations, "
+  const int len = std::snprintf(line, sizeof line, "rp2040 test image: %lld ticks, calibration %s, mode %d, %u telemetry bytes, "
               "odometry x %.3f m -> %s\n",
               static_cast<long long>(s.ticks), s.calibration_ok ? "ok" : s.calibration_error, static_cast<int>(s.mode),
-              static_cast<unsigned>(g_board.written), static_cast<unsigned>(g_heap_calls),
+              static_cast<unsigned>(g_board.written),
               static_cast<double>(g_firmware.odometry_pose().x), failures == 0 ? "PASS" : "FAIL");
   botlab_write(line, static_cast<std::size_t>(len < 0 ? 0 : len));
 #endif

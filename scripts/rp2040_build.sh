@@ -70,7 +70,7 @@ SOURCES=(firmware/control/kinematics.cpp firmware/control/pid.cpp firmware/contr
          firmware/control/firmware.cpp firmware/protocol/frame.cpp firmware/protocol/messages.cpp
          firmware/protocol/firmware_link.cpp firmware/rp2040/board.cpp
          firmware/rp2040/libc_support.cpp)  # heap-free snprintf, trapping libstdc++ error paths
-LIBS=(-Wl,--start-group -lstdc++ -lc -lm -lgcc -Wl,--end-group)
+LIBS=("-Wl,--start-group" -lstdc++ -lc -lm -lgcc "-Wl,--end-group")
 
 t0=$(date +%s)
 OBJS=()
@@ -106,7 +106,7 @@ check_symbols() {  # elf -> prints the forbidden symbols it defines or reference
 }
 bad="$(check_symbols "$ELF")"
 if [ -n "$bad" ]; then
-  echo "FAIL: the image links an allocator, exception or RTTI support:" $bad >&2
+  echo "FAIL: the image links an allocator, exception or RTTI support: ${bad//$'\n'/ }" >&2
   exit 1
 fi
 # Negative control: one object that calls operator new must fail to link (no _sbrk) or be caught.

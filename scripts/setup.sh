@@ -24,6 +24,8 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   systemd  # systemd-analyze: the install test verifies the units
+  # The RP2040 cross build (scripts/rp2040_build.sh); qemu-user's qemu-arm counts its cycles.
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-user
 )
 
 missing=()

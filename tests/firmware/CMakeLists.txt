@@ -56,3 +56,23 @@ if(BOTLAB_CLANGXX)
             ${_fuzz_out})
   set_tests_properties(firmware_frame_decoder_fuzz PROPERTIES LABELS fuzz TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()
+
+# The RP2040 cross build (scripts/rp2040_build.sh): the portable firmware + board layer for the
+# Cortex-M0+, its text/data/bss, the no-heap/no-exceptions/no-RTTI symbol check and, with qemu-arm
+# (qemu-user), the cycles per control tick. Only where the bare-metal toolchain is installed
+# (scripts/setup.sh installs it). The pass expression needs the size line and the script's final
+# OK line (printed only after every check passed), and the cycle line too when qemu-arm is here.
+find_program(BOTLAB_ARM_NONE_EABI_GXX arm-none-eabi-g++)
+find_program(BOTLAB_QEMU_ARM qemu-arm)
+if(BOTLAB_ARM_NONE_EABI_GXX)
+  set(_rp2040_args ${CMAKE_BINARY_DIR}/rp2040)
+  set(_rp2040_pass "rp2040 size: text=[0-9]+ data=[0-9]+ bss=[0-9]+ bytes")
+  if(BOTLAB_QEMU_ARM)
+    list(APPEND _rp2040_args --require-cycles)
+    string(APPEND _rp2040_pass ".*firmware cycles per control tick: mean [0-9]+")
+  endif()
+  string(APPEND _rp2040_pass ".*rp2040_build: OK")
+  add_test(NAME firmware_rp2040_build COMMAND ${PROJECT_SOURCE_DIR}/scripts/rp2040_build.sh ${_rp2040_args})
+  set_tests_properties(firmware_rp2040_build PROPERTIES LABELS integration TIMEOUT 900 SKIP_RETURN_CODE 77
+    PASS_REGULAR_EXPRESSION "${_rp2040_pass}" FAIL_REGULAR_EXPRESSION "FAIL")
+endif()

@@ -96,6 +96,9 @@ echo "== RP2040 image (Cortex-M0+, -Os, -fno-exceptions -fno-rtti, newlib-nano):
 arm-none-eabi-size "$ELF"
 read -r text data bss _ < <(arm-none-eabi-size "$ELF" | awk 'NR==2')
 echo "rp2040 size: text=$text data=$data bss=$bss bytes (flash $((text + data)) of 2097152, static RAM $((data + bss)) of 270336)"
+section() { arm-none-eabi-size -A "$ELF" | awk -v s="$1" '$1 == s {print $2; found = 1} END {if (!found) print 0}'; }
+echo "  sections: .text $(section .text) + .ARM.exidx $(section .ARM.exidx) (flash), .data $(section .data)," \
+     ".bss $(section .bss) + .stack $(section .stack) (the fixed main stack, counted in bss)"
 arm-none-eabi-nm -C -S -t d --size-sort "$ELF" | awk '$3 ~ /^[tT]$/' | tail -n 6 | sort -k2,2nr |
   awk '{sub(/\(.*/, "", $4); s = s sprintf("%s%s %d", NR > 1 ? ", " : "", $4, $2)} END {print "largest functions (bytes): " s}'
 

@@ -208,6 +208,7 @@ def main():
           f"= {fw / args.mhz:.1f} us at {args.mhz:.0f} MHz = {100 * fw / period_cycles:.2f} % of the "
           f"{1e6 / args.period_hz:.0f} us control period ({args.period_hz:.0f} Hz); worst tick "
           f"{100 * max(fw_cycles) / period_cycles:.2f} %")
+    print("firmware cycles of each measured tick: " + " ".join(str(c) for c in fw_cycles))
     total = sum(per_func.values())
     most = per_func.most_common(8)
     names = subprocess.run(["arm-none-eabi-c++filt", "-p"], input="\n".join(n for n, _ in most), capture_output=True,

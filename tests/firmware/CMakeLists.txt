@@ -74,5 +74,6 @@ if(BOTLAB_ARM_NONE_EABI_GXX)
   string(APPEND _rp2040_pass ".*rp2040_build: OK")
   add_test(NAME firmware_rp2040_build COMMAND ${PROJECT_SOURCE_DIR}/scripts/rp2040_build.sh ${_rp2040_args})
   set_tests_properties(firmware_rp2040_build PROPERTIES LABELS integration TIMEOUT 900 SKIP_RETURN_CODE 77
+    PROCESSORS 2  # qemu-arm and the trace reader keep both cores busy: no timing test beside it
     PASS_REGULAR_EXPRESSION "${_rp2040_pass}" FAIL_REGULAR_EXPRESSION "FAIL")
 endif()

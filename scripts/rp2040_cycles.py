@@ -22,6 +22,7 @@ import re
 import subprocess
 import sys
 import tempfile
+import threading
 from collections import Counter
 
 
@@ -122,6 +123,14 @@ def main():
     os.mkfifo(fifo)
     qemu = subprocess.Popen(["qemu-arm", "-cpu", "max", "-singlestep", "-d", "exec,nochain", "-D", fifo, args.elf],
                             stdout=subprocess.DEVNULL)
+
+    def unblock_reader():  # if qemu dies before it opens the FIFO, the open() below must not hang
+        qemu.wait()
+        try:
+            os.close(os.open(fifo, os.O_WRONLY | os.O_NONBLOCK))
+        except OSError:
+            pass  # no reader any more
+    threading.Thread(target=unblock_reader, daemon=True).start()
     marks = 0
     executed = 0
     tick_ret = board_ret = None

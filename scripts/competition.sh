@@ -137,6 +137,7 @@ stop_all() {
   set +m
   for ((i = ${#ORDER[@]} - 1; i >= 0; i--)); do stop_one "${ORDER[$i]}"; done
 }
+# shellcheck disable=SC2317  # called by the trap below
 on_signal() { say "interrupted"; stop_all; exit 130; }
 trap stop_all EXIT
 trap on_signal INT TERM HUP

@@ -1,5 +1,5 @@
 // botlab_viewer: a web page showing the robot live, and an MBot Bridge WebSocket server, on one
-// port (default 5005). See src/viewer/README.md.
+// port (default 5005). See the README (the live viewer).
 #include <unistd.h>
 
 #include <atomic>

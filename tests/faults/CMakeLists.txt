@@ -27,3 +27,11 @@ add_dependencies(faults_lcm_fuzz_test mbot_slam motion_planning_server explorati
 add_test(NAME faults_lcm_fuzz_1e6 COMMAND faults_lcm_fuzz_test)
 set_tests_properties(faults_lcm_fuzz_1e6 PROPERTIES LABELS fuzz TIMEOUT 3600
   ENVIRONMENT BOTLAB_FUZZ_MESSAGES=1000000)
+
+# Recovery in a live run: SLAM, controller and bridge killed with SIGKILL while the robot drives
+# (real time, alone: SERIAL; udpm port 7941).
+botlab_add_test(faults_recovery_test
+  SOURCES recovery_process_test.cpp
+  DEPS botlab_common
+  LABEL integration TIMEOUT 240 SERIAL)
+add_dependencies(faults_recovery_test mbot_sim mbot_lcm_serial mbot_slam mbot_motion_controller drive_square)

@@ -1,6 +1,6 @@
 # The speed run's controller settings (scripts/competition.sh speed-run): the 0.4 m/s cap of
 # config/botlab.yaml is a default, not a limit (the wheels allow 0.84 m/s). Measured runs:
-# scripts/competition.sh and its table in tests/competition/README.md.
+# tests/competition/README.md.
 motion:
   carrot:
     max_speed: 0.6

@@ -17,7 +17,7 @@ namespace botlab::motion {
 
 struct PathSenderParams {
   double resend_period_s = 1.0;
-  double controller_lost_s = 1.0;
+  double controller_lost_s = 0.5;  // 12 periods of the controller's 25 Hz commands
   double visit_radius = 0.3;      // m, an intermediate waypoint counts as passed this close
   double final_tolerance = 0.1;   // m, the path is done this close to its last pose
 };

@@ -102,9 +102,17 @@ TEST(Recovery, KilledProcessesComeBackAndTheRobotFinishesItsSquare) {
       w.slam_errors.push_back(std::hypot(p.x - nearest->x, p.y - nearest->y));
     }
   });
-  std::atomic<bool> stop{false};
-  std::thread pump([&] {
-    while (!stop) bus.handle_timeout(20);
+  // Joined on every way out of the test (a failed ASSERT returns early).
+  struct Pump {
+    std::atomic<bool> stop{false};
+    std::thread thread;
+    ~Pump() {
+      stop = true;
+      if (thread.joinable()) thread.join();
+    }
+  } pump;
+  pump.thread = std::thread([&] {
+    while (!pump.stop) bus.handle_timeout(20);
   });
 
   {
@@ -165,6 +173,9 @@ TEST(Recovery, KilledProcessesComeBackAndTheRobotFinishesItsSquare) {
     controller->wait_exit(5.0);
     ASSERT_TRUE(wait_for([&] { const double v = w.speed(); return v >= 0.0 && v < 0.02; }, 10.0))
         << "the robot kept driving without its controller";
+    // The Pico stops the wheels 0.5 s (command_timeout_s) after the last command, and the speed
+    // needs 0.3 s to read "stopped": by now MBOT_VEL_CMD has been silent for longer than
+    // drive_square's controller_lost_s (0.5 s), so it takes the next command for a new controller.
     const double controller_stop_s = static_cast<double>(monotonic_us() - controller_killed) * 1e-6;
     const int64_t controller_restarted = monotonic_us();
     controller = std::make_unique<ChildProcess>(
@@ -203,7 +214,7 @@ TEST(Recovery, KilledProcessesComeBackAndTheRobotFinishesItsSquare) {
     bridge->stop();
     EXPECT_EQ(sim.stop(), 0);
   }
-  stop = true;
-  pump.join();
+  pump.stop = true;
+  pump.thread.join();
   if (!::testing::Test::HasFailure()) std::filesystem::remove_all(dir);
 }

@@ -395,9 +395,27 @@ int run_live(const Options& o, const SlamParams& params, std::optional<Occupancy
   std::signal(SIGTERM, on_signal);
   int64_t last_status = 0;
   std::fprintf(stderr, "mbot_slam: %s on %s\n", mode_name(runner.slam().mode()), resolve_lcm_url(o.lcm_url).c_str());
+  // A line for the user every 5 s: what SLAM is doing and how well.
+  constexpr int64_t kReportPeriod = 5'000'000;
+  int64_t last_report = now_utime(), updates_at_report = 0, scans_at_report = 0;
   while (!g_stop) {
     bus.handle_timeout(100);
     const int64_t now = now_utime();
+    if (now - last_report >= kReportPeriod) {
+      const SlamSystem& s = runner.slam();
+      const SlamCounters& c = s.counters();
+      const double secs = static_cast<double>(now - last_report) * 1e-6;
+      std::fprintf(stderr,
+                   "mbot_slam: %s | %.1f scans/s in, %.1f updates/s | %zu particles | quality %.2f | pose (%.3f, %.3f, "
+                   "%.3f) | dropped: %lld no pose, %lld clock\n",
+                   mode_name(s.mode()), static_cast<double>(c.scans - scans_at_report) / secs,
+                   static_cast<double>(c.updates - updates_at_report) / secs, s.particles().size(), s.last_quality(),
+                   s.pose().pose.x, s.pose().pose.y, s.pose().pose.theta, static_cast<long long>(c.skipped_no_pose),
+                   static_cast<long long>(c.clock_rejected));
+      last_report = now;
+      updates_at_report = c.updates;
+      scans_at_report = c.scans;
+    }
     if (now - last_status >= 1'000'000) {
       last_status = now;
       mbot_lcm_msgs::slam_status_t st;
@@ -430,7 +448,12 @@ int run_live(const Options& o, const SlamParams& params, std::optional<Occupancy
       bus.publish(channels::kSlamMap, msg);
     }
   }
-  if (!o.save_map.empty()) save_map_file(o.save_map, runner.slam().map());
+  if (!o.save_map.empty()) {
+    save_map_file(o.save_map, runner.slam().map());
+    std::fprintf(stderr, "mbot_slam: saved the map to %s\n", o.save_map.c_str());
+  } else {
+    std::fprintf(stderr, "mbot_slam: map not saved (--save-map FILE saves it on exit)\n");
+  }
   return 0;
 }
 

@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
     const int64_t period_us = static_cast<int64_t>(1e6 / rate_hz);
     int64_t next_update = monotonic_us();
     int64_t finished_at = -1;
+    int64_t next_report = monotonic_us() + 5'000'000;
     OccupancyGrid map;
     int64_t bad_maps = 0;
     while (!g_stop) {
@@ -102,6 +103,22 @@ int main(int argc, char** argv) {
       }
       input.now_us = now_utime();
       const ExplorationOutput out = machine.update(input);
+      if (monotonic_us() >= next_report) {
+        // For the user every 5 s: how much of the world the map knows, and what is left.
+        next_report = monotonic_us() + 5'000'000;
+        int64_t free_cells = 0, known_cells = 0;
+        for (const int8_t c : map.cells()) {
+          known_cells += c != 0 ? 1 : 0;
+          free_cells += c < 0 ? 1 : 0;
+        }
+        const double cell_area = map.empty() ? 0.0 : map.meters_per_cell() * map.meters_per_cell();
+        spdlog::info("exploration: {} | map knows {:.2f} m2 ({:.2f} m2 free, {:.1f} % of its grid) | {} frontiers | {} targets "
+                     "visited",
+                     to_string(machine.state()), static_cast<double>(known_cells) * cell_area,
+                     static_cast<double>(free_cells) * cell_area,
+                     map.empty() ? 0.0 : 100.0 * static_cast<double>(known_cells) / static_cast<double>(map.num_cells()),
+                     machine.last_frontiers().size(), machine.targets_visited());
+      }
       input.pose.reset();
       input.confirmations.clear();
       for (const std::string& line : out.log) {

@@ -5,7 +5,6 @@
 // must still answer a good message, and exit 0 on SIGTERM.
 #include <gtest/gtest.h>
 
-#include <cstring>
 
 #include <mbot_lcm_msgs/exploration_status_t.hpp>
 #include <mbot_lcm_msgs/lidar_t.hpp>
@@ -21,7 +20,6 @@
 #include <mbot_lcm_msgs/timestamp_t.hpp>
 #include <mbot_lcm_msgs/twist2D_t.hpp>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
 #include <atomic>
@@ -39,8 +37,7 @@
 #include "common/time.hpp"
 #include "faults/fault_helpers.hpp"
 #include "faults/lcm_fuzzer.hpp"
-
-extern char** environ;
+#include "support/process_helpers.hpp"
 
 using namespace botlab;
 namespace m = mbot_lcm_msgs;
@@ -87,46 +84,6 @@ std::vector<uint8_t> bytes(const Msg& msg) {
 struct Channel {
   const char* name;
   std::vector<uint8_t> good;
-};
-
-class Child {
- public:
-  explicit Child(std::vector<std::string> args) {
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
-  }
-  ~Child() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-    }
-  }
-  bool alive() { return pid_ > 0 && ::waitpid(pid_, &status_, WNOHANG) == 0; }
-  /// How it ended (after alive() returned false).
-  std::string how_it_ended() const {
-    if (WIFEXITED(status_)) return "exit status " + std::to_string(WEXITSTATUS(status_));
-    if (WIFSIGNALED(status_)) return std::string("signal ") + strsignal(WTERMSIG(status_));
-    return "unknown";
-  }
-  /// SIGTERM, then the exit status (or -1 if it had to be killed / died of a signal).
-  int terminate() {
-    if (pid_ <= 0) return -1;
-    ::kill(pid_, SIGTERM);
-    for (int i = 0; i < 500; ++i) {
-      if (::waitpid(pid_, &status_, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(status_) ? WEXITSTATUS(status_) : -1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    return -1;
-  }
-
- private:
-  pid_t pid_ = -1;
-  int status_ = 0;
 };
 
 struct Case {
@@ -187,16 +144,19 @@ void run_case(const Case& c, int port, const std::function<bool(LcmBus&)>& answe
   bus.subscribe_raw(c.alive_channel, [&](const void*, int64_t) { ++seen; });
   std::vector<std::string> args{std::string(BOTLAB_BIN_DIR) + "/" + c.program, "--lcm-url", url};
   args.insert(args.end(), c.args.begin(), c.args.end());
-  Child child(args);
+  const std::string output = ::testing::TempDir() + "lcm_fuzz_" + c.program + "_" + std::to_string(::getpid()) + ".out";
+  botlab::testing::ChildProcess child(args, output);
   ASSERT_TRUE(faults::spin_until(bus, 20.0, [&] { return seen > 0; }, [&] {
     if (c.stimulus) c.stimulus(bus);
   })) << c.program << " did not come up";
   const int64_t n = fuzz_messages();
   fuzz(bus, c.inputs, n, static_cast<uint64_t>(port));
-  ASSERT_TRUE(child.alive()) << c.program << " died during " << n << " fuzz messages: " << child.how_it_ended();
+  // wait_exit(0) of an ended process: its exit code, or 128 + the signal that ended it.
+  ASSERT_TRUE(child.running()) << c.program << " died during " << n << " fuzz messages: status " << child.wait_exit(0)
+                               << " (its output: " << output << ")";
   EXPECT_TRUE(answers_good_message(bus)) << c.program << " does not answer a good message after the fuzz";
   EXPECT_EQ(out.bad, 0) << c.program << " published non-finite or implausible values";
-  EXPECT_EQ(child.terminate(), 0) << c.program << " after the fuzz";
+  EXPECT_EQ(child.stop(), 0) << c.program << " after the fuzz";
   std::printf("[ figures ] %s: %lld fuzz messages on %zu channels, still answering\n", c.program.c_str(),
               static_cast<long long>(n), c.inputs.size());
 }

@@ -11,7 +11,6 @@
 #include <mbot_lcm_msgs/pose2D_t.hpp>
 #include <mbot_lcm_msgs/slam_status_t.hpp>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -32,57 +31,23 @@
 #include "common/channels.hpp"
 #include "common/time.hpp"
 #include "faults/fault_helpers.hpp"
-
-extern char** environ;
+#include "support/process_helpers.hpp"
 
 using namespace botlab;
 namespace fs = std::filesystem;
 namespace m = mbot_lcm_msgs;
 
+using botlab::testing::ChildProcess;
+
 namespace {
 
 const std::string kBin = BOTLAB_BIN_DIR;
 
-class Child {
- public:
-  explicit Child(std::vector<std::string> args) {
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-    if (posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&fa);
-  }
-  ~Child() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-    }
-  }
-  /// The exit status within timeout_s, -2 if still running (then killed), -1 if killed by a signal.
-  int wait(double timeout_s) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (std::chrono::steady_clock::now() < deadline) {
-      int st = 0;
-      if (::waitpid(pid_, &st, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    return -2;
-  }
-  int terminate() {
-    if (pid_ > 0) ::kill(pid_, SIGTERM);
-    return wait(5.0);
-  }
-
- private:
-  pid_t pid_ = -1;
-};
+// A refusal is an error exit: not still running (-2), not a crash (128 + the signal).
+void expect_refused(int status, const char* what) {
+  EXPECT_GT(status, 0) << what;
+  EXPECT_LT(status, 128) << what << ": killed by a signal";
+}
 
 fs::path special_files_dir() {
   const fs::path dir = fs::temp_directory_path() / ("botlab_special_maps_" + std::to_string(::getpid()));
@@ -128,25 +93,25 @@ TEST(SpecialMapFiles, EveryLoaderRefusesDevicesAndFifosAtOnce) {
     const std::string f = (dir / name).string();
     SCOPED_TRACE(f);
     {
-      Child slam({kBin + "/mbot_slam", "--lcm-url", "memq://", "--localization-only", "--map", f});
-      EXPECT_GT(slam.wait(10.0), 0) << "mbot_slam --map";
+      ChildProcess slam({kBin + "/mbot_slam", "--lcm-url", "memq://", "--localization-only", "--map", f});
+      expect_refused(slam.wait_exit(10.0), "mbot_slam --map");
     }
     {
-      Child eval({kBin + "/slam_eval", "--estimate", estimate, "--map", repo + "/logs/drive_square.map",
+      ChildProcess eval({kBin + "/slam_eval", "--estimate", estimate, "--map", repo + "/logs/drive_square.map",
                   "--truth-map", f});
-      EXPECT_GT(eval.wait(20.0), 0) << "slam_eval --truth-map";
+      expect_refused(eval.wait_exit(20.0), "slam_eval --truth-map");
     }
     {
-      Child sim({kBin + "/sim_offline", "--out", (dir / "out.log").string(), "--sim.world", f, "--duration", "1"});
-      EXPECT_GT(sim.wait(10.0), 0) << "sim_offline --sim.world";
+      ChildProcess sim({kBin + "/sim_offline", "--out", (dir / "out.log").string(), "--sim.world", f, "--duration", "1"});
+      expect_refused(sim.wait_exit(10.0), "sim_offline --sim.world");
     }
   }
   // astar_test reads <name>.map from its data directory.
   const fs::path data = dir / "astar";
   fs::create_directories(data);
   if (!fs::exists(data / "convex.map")) ::mkfifo((data / "convex.map").c_str(), 0600);
-  Child astar({kBin + "/astar_test", "--data-dir", data.string(), "--only", "convex"});
-  EXPECT_GT(astar.wait(10.0), 0) << "astar_test on a FIFO (-2: it hangs)";
+  ChildProcess astar({kBin + "/astar_test", "--data-dir", data.string(), "--only", "convex"});
+  expect_refused(astar.wait_exit(10.0), "astar_test on a FIFO (-2: it hangs)");
 }
 
 TEST(SpecialMapFiles, SystemResetWithADeviceMapIsRefusedAndSlamGoesOn) {
@@ -155,7 +120,7 @@ TEST(SpecialMapFiles, SystemResetWithADeviceMapIsRefusedAndSlamGoesOn) {
   LcmBus bus(url);
   std::atomic<int> statuses{0};
   bus.subscribe_raw(channels::kSlamStatus, [&](const void*, int64_t) { ++statuses; });
-  Child slam({kBin + "/mbot_slam", "--lcm-url", url, "--num-particles", "20"});
+  ChildProcess slam({kBin + "/mbot_slam", "--lcm-url", url, "--num-particles", "20"});
   ASSERT_TRUE(faults::spin_until(bus, 10.0, [&] { return statuses > 0; }));
   for (const char* name : {"urandom.map", "fifo.map", "zero.map"}) {
     m::mbot_slam_reset_t r{};
@@ -166,7 +131,7 @@ TEST(SpecialMapFiles, SystemResetWithADeviceMapIsRefusedAndSlamGoesOn) {
   }
   const int before = statuses;
   EXPECT_TRUE(faults::spin_until(bus, 5.0, [&] { return statuses > before + 1; })) << "mbot_slam stopped responding";
-  EXPECT_EQ(slam.terminate(), 0);
+  EXPECT_EQ(slam.stop(), 0);
 }
 
 TEST(ClockJumpLive, OneFarFutureOdometryDoesNotStopSlamPose) {
@@ -183,7 +148,7 @@ TEST(ClockJumpLive, OneFarFutureOdometryDoesNotStopSlamPose) {
     std::lock_guard l(mu);
     last_status = s.map_path;
   });
-  Child slam({kBin + "/mbot_slam", "--lcm-url", url, "--num-particles", "50", "--mapping.width_m", "6",
+  ChildProcess slam({kBin + "/mbot_slam", "--lcm-url", url, "--num-particles", "50", "--mapping.width_m", "6",
               "--mapping.height_m", "6", "--mapping.origin_x", "-3", "--mapping.origin_y", "-3"});
   int64_t t = now_utime();
   int64_t next_scan = t + 140'000;
@@ -227,7 +192,7 @@ TEST(ClockJumpLive, OneFarFutureOdometryDoesNotStopSlamPose) {
     std::lock_guard l(mu);
     EXPECT_NE(last_status.find("clock_rejected=3"), std::string::npos) << "SLAM_STATUS: '" << last_status << "'";
   }
-  EXPECT_EQ(slam.terminate(), 0);
+  EXPECT_EQ(slam.stop(), 0);
 }
 
 TEST(PlannerPlausibility, HostilePosesAndGoalsAreNotEchoed) {
@@ -239,7 +204,7 @@ TEST(PlannerPlausibility, HostilePosesAndGoalsAreNotEchoed) {
     std::lock_guard l(mu);
     paths.push_back(p);
   });
-  Child server({kBin + "/motion_planning_server", "--lcm-url", url});
+  ChildProcess server({kBin + "/motion_planning_server", "--lcm-url", url});
   auto request = [&](double gx) {
     m::planner_request_t r{};
     r.utime = now_utime();
@@ -274,5 +239,5 @@ TEST(PlannerPlausibility, HostilePosesAndGoalsAreNotEchoed) {
       }
     }
   }
-  EXPECT_EQ(server.terminate(), 0);
+  EXPECT_EQ(server.stop(), 0);
 }

@@ -23,16 +23,7 @@ fs::path state_dir(const char* name) {
   return d;
 }
 
-SlamParams params() {
-  SlamParams p;
-  p.mapping.width_m = 8.0;
-  p.mapping.height_m = 8.0;
-  p.mapping.meters_per_cell = 0.05;
-  p.mapping.origin_x = -4.0;
-  p.mapping.origin_y = -4.0;
-  p.filter.num_particles = 100;
-  return p;
-}
+SlamParams params() { return testing::world_slam_params(0.05, 100); }
 
 void feed(SlamSystem& slam, const testing::SyntheticLog& log, size_t& oi, const LaserScan& scan) {
   while (oi < log.odometry.size() && log.odometry[oi].utime <= scan.end_time() + 20'000) slam.add_odometry(log.odometry[oi++]);

@@ -22,16 +22,7 @@ namespace {
 constexpr int64_t kSecond = 1'000'000;
 constexpr int64_t kMax = std::numeric_limits<int64_t>::max();
 
-SlamParams small_params() {
-  SlamParams p;
-  p.mapping.width_m = 8.0;
-  p.mapping.height_m = 8.0;
-  p.mapping.meters_per_cell = 0.05;
-  p.mapping.origin_x = -4.0;
-  p.mapping.origin_y = -4.0;
-  p.filter.num_particles = 60;
-  return p;
-}
+SlamParams small_params() { return testing::world_slam_params(0.05, 60); }
 
 mbot_lcm_msgs::lidar_t lidar_message(const LaserScan& s, int64_t shift) {
   mbot_lcm_msgs::lidar_t m{};

@@ -21,13 +21,7 @@ using testing::truth_at;
 constexpr double kCell = 0.025;
 
 SlamParams world_params() {
-  SlamParams p;
-  p.mapping.width_m = 8.0;
-  p.mapping.height_m = 8.0;
-  p.mapping.meters_per_cell = kCell;
-  p.mapping.origin_x = -4.0;
-  p.mapping.origin_y = -4.0;
-  p.filter.num_particles = 300;
+  SlamParams p = testing::world_slam_params(kCell, 300);
   // The synthetic odometry errs far more than the simulator's (3 % scale, 0.03 rad/m): a broader
   // proposal and the report's untempered likelihood with resampling at every update.
   p.action.min_sigma_trans = 0.005;

@@ -20,6 +20,17 @@ void fill_box(OccupancyGrid& g, double x0, double y0, double x1, double y1) {
 }
 }  // namespace
 
+SlamParams world_slam_params(double meters_per_cell, int particles) {
+  SlamParams p;
+  p.mapping.width_m = 8.0;
+  p.mapping.height_m = 8.0;
+  p.mapping.meters_per_cell = meters_per_cell;
+  p.mapping.origin_x = -4.0;
+  p.mapping.origin_y = -4.0;
+  p.filter.num_particles = particles;
+  return p;
+}
+
 OccupancyGrid make_world(double mpc) {
   const int n = static_cast<int>(std::lround(8.0 / mpc));
   OccupancyGrid g(n, n, mpc, -4.0, -4.0, -100);

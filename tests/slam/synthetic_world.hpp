@@ -8,11 +8,14 @@
 #include "common/occupancy_grid.hpp"
 #include "common/pose2d.hpp"
 #include "slam/laser_scan.hpp"
+#include "slam/slam_params.hpp"
 
 namespace botlab::slam::testing {
 
 /// 8 m x 8 m room at 0.05 m, outer walls, a box inside the loop and four outside.
 OccupancyGrid make_world(double meters_per_cell = 0.05);
+/// SLAM parameters whose map covers make_world's room at meters_per_cell, with `particles`.
+SlamParams world_slam_params(double meters_per_cell, int particles);
 
 /// A stadium loop (two 3 m straights, two half circles of radius 1 m) driven at `speed`.
 Pose2D trajectory_pose(double t, double speed = 0.3);

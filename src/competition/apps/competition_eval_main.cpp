@@ -16,24 +16,16 @@
 #include <numbers>
 
 #include "common/cli.hpp"
-#include "common/grid_crop.hpp"
-#include "common/grid_image.hpp"
 #include "common/map_file.hpp"
 #include "competition/score.hpp"
 #include "evaluation/closed_loop_eval.hpp"
+#include "evaluation/run_picture.hpp"
 #include "sim/maze.hpp"
 #include "slam/evaluation.hpp"
 
 using namespace botlab;
 
 namespace {
-
-std::vector<Point2> points(const std::vector<StampedPose>& poses) {
-  std::vector<Point2> out;
-  out.reserve(poses.size());
-  for (const auto& p : poses) out.push_back({p.pose.x, p.pose.y});
-  return out;
-}
 
 nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 
@@ -155,14 +147,7 @@ int main(int argc, char** argv) {
   try {
     std::filesystem::create_directories(out_dir);
     const std::filesystem::path out(out_dir);
-    const OccupancyGrid shown = crop_to_observed(*run.final_map, 8);
-    const int scale = std::clamp(900 / std::max(shown.width(), shown.height()), 1, 6);
-    viz::GridImage img(shown, scale);
-    img.draw_path(points(run.slam_path), viz::kOrange, 1);
-    img.draw_path(points(run.true_path), viz::kBlue, 2);
-    img.draw_pose(home, viz::kGreen);
-    img.draw_pose(final_pose, viz::kRed);
-    img.save((out / "map.png").string());
+    evaluation::save_run_picture(run, ev, (out / "map.png").string());
     std::ofstream(out / "score.json") << j.dump(2) << "\n";
   } catch (const std::exception& e) {
     fmt::print(stderr, "competition_eval: {}\n", e.what());

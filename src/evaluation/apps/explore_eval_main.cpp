@@ -10,22 +10,14 @@
 #include <nlohmann/json.hpp>
 
 #include "common/cli.hpp"
-#include "common/grid_crop.hpp"
-#include "common/grid_image.hpp"
 #include "common/map_file.hpp"
 #include "evaluation/closed_loop_eval.hpp"
+#include "evaluation/run_picture.hpp"
 
 using namespace botlab;
 using namespace botlab::evaluation;
 
 namespace {
-
-std::vector<Point2> points(const std::vector<StampedPose>& poses) {
-  std::vector<Point2> out;
-  out.reserve(poses.size());
-  for (const auto& p : poses) out.push_back({p.pose.x, p.pose.y});
-  return out;
-}
 
 nlohmann::json pose_json(const std::optional<Pose2D>& p) {
   if (!p) return nullptr;
@@ -99,14 +91,7 @@ int main(int argc, char** argv) {
   try {
     std::filesystem::create_directories(out_dir);
     const std::filesystem::path out(out_dir);
-    const OccupancyGrid shown = crop_to_observed(*run.final_map, 8);
-    const int scale = std::clamp(900 / std::max(shown.width(), shown.height()), 1, 6);
-    viz::GridImage img(shown, scale);
-    img.draw_path(points(run.slam_path), viz::kOrange, 1);
-    img.draw_path(points(run.true_path), viz::kBlue, 2);
-    if (ev.home) img.draw_pose(*ev.home, viz::kGreen);
-    if (ev.final_true_pose) img.draw_pose(*ev.final_true_pose, viz::kRed);
-    img.save((out / "map.png").string());
+    save_run_picture(run, ev, (out / "map.png").string());
     save_map_file((out / "final_map.map").string(), *run.final_map);
     std::ofstream(out / "report.json") << j.dump(2) << "\n";
   } catch (const std::exception& e) {

@@ -5,7 +5,9 @@ if(BOTLAB_WERROR)
 endif()
 
 if(BOTLAB_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 comes after the build type's -O3 and wins: sanitizer builds at -O3 take twice as long to
+  # compile (77 s against 36 s for the params test) and the sanitizers check the same code.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -2,7 +2,6 @@
 // serial bridge: raw duty on MBOT_MOTOR_PWM_CMD, speeds from MBOT_ENCODERS, turn direction from
 // MBOT_IMU. Writes the result as YAML and as the 72-byte FRAM image, and says whether the firmware
 // would accept it. mbot_lcm_serial must be running (it provides the timesync).
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
 
@@ -18,7 +17,7 @@
 int main(int argc, char** argv) {
   using namespace botlab;
   using namespace botlab::firmware;
-  CLI::App app{"MBot Classic motor calibration over the serial bridge"};
+  botlab::cli::App app{"MBot Classic motor calibration over the serial bridge"};
   FirmwareConfig cfg;
   params::Binder binder(app);
   binder.bind("firmware", cfg);
@@ -32,7 +31,7 @@ int main(int argc, char** argv) {
   app.add_option("--current", current_path,
                  "the board's current calibration (polarities are found relative to it; default: all +1)");
   app.add_option("--timeout", timeout_s, "give up after this many seconds");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   CalibrationRecord current = table2_calibration();
   std::unique_ptr<LcmBus> bus;
   try {

@@ -6,7 +6,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
+#include "common/cli.hpp"
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -33,7 +33,7 @@ void on_usr1(int) { g_report = 1; }
 int main(int argc, char** argv) {
   using namespace botlab;
   using namespace botlab::firmware;
-  CLI::App app{"Emulated MBot Classic motor board (Pico) on a pseudo-terminal"};
+  botlab::cli::App app{"Emulated MBot Classic motor board (Pico) on a pseudo-terminal"};
   FirmwareConfig cfg;
   params::Binder binder(app);
   binder.bind("firmware", cfg);
@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   app.add_option("--symlink", symlink_path, "also make PATH a symlink to the pty (e.g. /tmp/mbot_lcm)");
   app.add_option("--urdf", urdf_path, "robot description (default: the shipped URDF)");
   app.add_option("--duration", duration_s, "exit after this many seconds (0: run until SIGINT/SIGTERM)");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     if (!binder.apply()) return 0;
   } catch (const std::exception& e) {

@@ -6,7 +6,6 @@
 #include <poll.h>
 #include <signal.h>
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 
@@ -28,7 +27,7 @@ void on_usr1(int) { g_report = 1; }
 int main(int argc, char** argv) {
   using namespace botlab;
   using namespace botlab::firmware;
-  CLI::App app{"MBot serial <-> LCM bridge"};
+  botlab::cli::App app{"MBot serial <-> LCM bridge"};
   FirmwareConfig cfg;
   params::Binder binder(app);
   binder.bind("firmware", cfg);
@@ -36,7 +35,7 @@ int main(int argc, char** argv) {
   std::string lcm_url;
   app.add_option("--device", device, "serial device of the Pico (default /dev/mbot_lcm)");
   add_lcm_url_option(app, lcm_url);
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     if (!binder.apply()) return 0;
   } catch (const std::exception& e) {

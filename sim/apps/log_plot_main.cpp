@@ -15,14 +15,14 @@
 
 int main(int argc, char** argv) {
   using namespace botlab;
-  CLI::App app{"sim_log_plot: TRUE_POSE and MBOT_ODOMETRY traces of a log over a map"};
+  botlab::cli::App app{"sim_log_plot: TRUE_POSE and MBOT_ODOMETRY traces of a log over a map"};
   std::string log_path, map_path, out;
   int scale = 4;
   app.add_option("--log", log_path)->required();
   app.add_option("--map", map_path)->required();
   app.add_option("--out", out, "PNG to write")->required();
   app.add_option("--scale", scale, "pixels per cell");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     const OccupancyGrid grid = load_map_file(map_path);
     LogReader reader(log_path);

@@ -10,14 +10,14 @@
 
 int main(int argc, char** argv) {
   using namespace botlab;
-  CLI::App app{"make_logs: regenerate botlab's simulated LCM logs from fixed seeds"};
+  botlab::cli::App app{"make_logs: regenerate botlab's simulated LCM logs from fixed seeds"};
   std::string out_dir = "logs";
   std::vector<std::string> only;
   std::string data_dir = BOTLAB_DATA_DIR_DEFAULT;
   app.add_option("--out", out_dir, "output directory");
   app.add_option("--only", only, "scenario names (default: all)");
   app.add_option("--data-dir", data_dir, "the data directory (holds botlab_maps/)");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   if (only.empty()) only = sim::scenario_names();
   try {
     std::filesystem::create_directories(out_dir);

@@ -12,25 +12,25 @@
 
 int main(int argc, char** argv) {
   using namespace botlab;
-  CLI::App app{"sim_offline: a deterministic offline simulation run written to an LCM log"};
+  botlab::cli::App app{"sim_offline: a deterministic offline simulation run written to an LCM log"};
   std::string out, path_kind = "none";
   int loops = 1;
   double duration_s = 60.0, side = 1.0;
   bool all_channels = false;
   app.add_option("--out", out, "log file to write (<stem>.map and .png beside it)")->required();
   app.add_option("--path", path_kind, "none (stand still), square, or maze (the sim.maze circuit)")
-      ->check(CLI::IsMember({"none", "square", "maze"}));
-  app.add_option("--loops", loops, "times around the square or the circuit")->check(CLI::Range(1, 1000));
-  app.add_option("--side", side, "square side (m)")->check(CLI::Range(0.1, 100.0));
+      ->check(botlab::cli::IsMember({"none", "square", "maze"}));
+  app.add_option("--loops", loops, "times around the square or the circuit")->check(botlab::cli::Range(1, 1000));
+  app.add_option("--side", side, "square side (m)")->check(botlab::cli::Range(0.1, 100.0));
   app.add_option("--duration", duration_s, "longest simulated time (s); a path run ends 1 s after its end")
-      ->check(CLI::Range(0.1, 36000.0));
+      ->check(botlab::cli::Range(0.1, 36000.0));
   app.add_flag("--all-channels", all_channels, "also log CONTROLLER_PATH and MSG_CONFIRM");
   sim::Scenario s;
   params::Binder binder(app);
   binder.bind("sim", s.sim, "sim.");
   binder.bind("lidar", s.lidar, "lidar.");
   binder.bind("motion", s.motion, "motion.");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     if (!binder.apply()) return 0;
     s.name = out;

@@ -31,7 +31,7 @@ void on_signal(int) { g_stop = true; }
 
 int main(int argc, char** argv) {
   using namespace botlab;
-  CLI::App app{"mbot_sim: real-time simulated MBot (emulated Pico on a pty, LIDAR and TRUE_POSE on LCM)"};
+  botlab::cli::App app{"mbot_sim: real-time simulated MBot (emulated Pico on a pty, LIDAR and TRUE_POSE on LCM)"};
   std::string url, link_path;
   double duration_s = 0.0;
   std::string lidar_link;
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   params::Binder binder(app);
   binder.bind("sim", sim_params, "sim.");
   binder.bind("lidar", lidar_params, "lidar.");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     if (!binder.apply()) return 0;
   } catch (const params::ParamError& e) {

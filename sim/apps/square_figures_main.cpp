@@ -6,13 +6,13 @@
 
 int main(int argc, char** argv) {
   using namespace botlab;
-  CLI::App app{"square_figures: Fig. 2 (pose trace) and Fig. 3 (speed) of a drive-square log"};
+  botlab::cli::App app{"square_figures: Fig. 2 (pose trace) and Fig. 3 (speed) of a drive-square log"};
   std::string log_path, out = ".";
   double side = 1.0;
   app.add_option("--log", log_path, "drive_square log")->required();
   app.add_option("--out", out, "directory for fig2_square_pose.png and fig3_square_speed.png");
   app.add_option("--side", side, "square side (m)");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     const sim::SquareTraces t = sim::read_square_traces(log_path);
     if (t.truncated) spdlog::warn("{}: the log ends mid-event; its incomplete tail was skipped", log_path);

@@ -12,7 +12,7 @@
 
 int main(int argc, char** argv) {
   using namespace botlab;
-  CLI::App app{"sim_world_tool: generate a maze or load a world, write its ground-truth .map and .png"};
+  botlab::cli::App app{"sim_world_tool: generate a maze or load a world, write its ground-truth .map and .png"};
   std::string world_path, out;
   double mpc = 0.05;
   app.add_option("--world", world_path, "a .map or .world file");
@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   sim::SimParams params;
   params::Binder binder(app);
   binder.bind("sim", params, "sim.");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     if (!binder.apply()) return 0;
     if (world_path.empty() != make_maze) {

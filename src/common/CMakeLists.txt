@@ -1,8 +1,8 @@
 botlab_library(botlab_common
-  SOURCES pose2d.cpp time.cpp params.cpp lcm_url.cpp lcm_bus.cpp lcm_log.cpp robot_model.cpp
+  SOURCES pose2d.cpp time.cpp cli.cpp params.cpp lcm_url.cpp lcm_bus.cpp lcm_log.cpp robot_model.cpp
           occupancy_grid.cpp map_file.cpp regular_file.cpp stamp_gate.cpp raycast.cpp grid_crop.cpp distance_transform.cpp
-  PUBLIC_DEPS botlab_lcmtypes lcm::lcm CLI11::CLI11 spdlog::spdlog fmt::fmt Threads::Threads
-  PRIVATE_DEPS yaml-cpp botlab_urdfdom)
+  PUBLIC_DEPS botlab_lcmtypes lcm::lcm spdlog::spdlog fmt::fmt Threads::Threads
+  PRIVATE_DEPS CLI11::CLI11 yaml-cpp botlab_urdfdom)
 target_compile_definitions(botlab_common PRIVATE BOTLAB_REPO_DIR="${PROJECT_SOURCE_DIR}")
 
 # Pictures of grids, paths and particles (OpenCV), kept out of botlab_common so that the

@@ -10,6 +10,8 @@
 #include <set>
 #include <sstream>
 
+#include "common/cli.hpp"
+
 namespace botlab::params {
 namespace {
 
@@ -203,7 +205,7 @@ std::string dump_yaml(const std::string& module, const std::vector<Field>& field
   return std::string(out.c_str()) + "\n";
 }
 
-Binder::Binder(CLI::App& app) : app_(app) {
+Binder::Binder(cli::App& app) : app_(app.cli11()) {
   app_.add_option("--config", config_path_, "YAML parameter file (see config/botlab.yaml)")->check(CLI::ExistingFile);
   app_.add_flag("--dump-config", dump_, "Print the effective parameters as YAML and exit");
 }

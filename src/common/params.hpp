@@ -20,6 +20,9 @@
 namespace CLI {
 class App;
 }
+namespace botlab::cli {
+class App;
+}
 
 namespace botlab::params {
 
@@ -87,12 +90,12 @@ void apply_yaml_text(const std::string& text, const std::string& module, const s
 /// Renders the fields as the YAML section `module` (the effective configuration).
 std::string dump_yaml(const std::string& module, const std::vector<Field>& fields);
 
-/// Binds parameter sets to a CLI11 app: adds --config FILE (shared by all bound modules),
+/// Binds parameter sets to a program's command line (cli::App): adds --config FILE (shared by all bound modules),
 /// --dump-config, and one --<key> option per field. Call apply() after app.parse(): it loads the
 /// config file, then applies the flags given on the command line, so flags win.
 class Binder {
  public:
-  explicit Binder(CLI::App& app);
+  explicit Binder(cli::App& app);
   template <class P>
   void bind(const std::string& module, P& params, const std::string& flag_prefix = "") {
     add_module(module, fields_of(params), flag_prefix);

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <CLI/CLI.hpp>
+
+#include "common/cli.hpp"
 #include <filesystem>
 #include <fstream>
 
@@ -91,11 +93,11 @@ TEST(Params, WrongTypeIsAnErrorNamingTheKey) {
 TEST(Params, FlagsOverrideTheConfigFile) {
   const auto path = temp_file("flags", "slam:\n  seed: 5\n  action:\n    k1: 0.3\n");
   Outer p;
-  CLI::App app;
+  botlab::cli::App app{"params test"};
   Binder binder(app);
   binder.bind("slam", p);
   const char* argv[] = {"prog", "--config", path.c_str(), "--action.k1", "0.4"};
-  app.parse(5, argv);
+  ASSERT_FALSE(app.parse(5, argv));
   EXPECT_TRUE(binder.apply());
   EXPECT_EQ(p.seed, 5);                // from the file
   EXPECT_DOUBLE_EQ(p.action.k1, 0.4);  // the flag wins
@@ -103,11 +105,11 @@ TEST(Params, FlagsOverrideTheConfigFile) {
 
 TEST(Params, BadFlagValueIsAnError) {
   Outer p;
-  CLI::App app;
+  botlab::cli::App app{"params test"};
   Binder binder(app);
   binder.bind("slam", p);
   const char* argv[] = {"prog", "--seed", "many"};
-  app.parse(3, argv);
+  ASSERT_FALSE(app.parse(3, argv));
   try {
     binder.apply();
     FAIL() << "no error";
@@ -118,16 +120,16 @@ TEST(Params, BadFlagValueIsAnError) {
 
 TEST(Params, HelpShowsEachFlagsType) {
   Outer p;
-  CLI::App app;
+  botlab::cli::App app{"params test"};
   Binder binder(app);
   binder.bind("slam", p);
-  const auto type_of = [&](const std::string& flag) { return app.get_option(flag)->get_type_name(); };
+  const auto type_of = [&](const std::string& flag) { return app.cli11().get_option(flag)->get_type_name(); };
   EXPECT_EQ(type_of("--enabled"), "BOOL");
   EXPECT_EQ(type_of("--name"), "TEXT");
   EXPECT_EQ(type_of("--seed"), "INT64");
   EXPECT_EQ(type_of("--action.k1"), "FLOAT");
   EXPECT_EQ(type_of("--action.stride"), "INT");
-  EXPECT_NE(app.help().find("--action.k1 FLOAT"), std::string::npos) << app.help();
+  EXPECT_NE(app.cli11().help().find("--action.k1 FLOAT"), std::string::npos) << app.cli11().help();
 }
 
 TEST(Params, DumpIsLoadableAndEqualToTheDefaults) {

@@ -3,7 +3,7 @@
 // an in-process LCM bus.
 #include <mbot_lcm_msgs/timestamp_t.hpp>
 
-#include <CLI/CLI.hpp>
+#include "common/cli.hpp"
 #include <filesystem>
 #include <iostream>
 
@@ -18,12 +18,12 @@ namespace fs = std::filesystem;
 using namespace botlab;
 
 int main(int argc, char** argv) {
-  CLI::App app("botlab foundation self-check");
+  botlab::cli::App app("botlab foundation self-check");
   std::string maps_dir, out_dir = "out/run", urdf = default_urdf_path();
   app.add_option("--maps", maps_dir, "Directory of .map files to render")->required();
   app.add_option("--output-dir", out_dir, "Where to write the pictures");
   app.add_option("--urdf", urdf, "Robot description");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
 
   try {
     const RobotModel robot = load_robot_model(urdf);

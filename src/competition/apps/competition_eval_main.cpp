@@ -32,14 +32,14 @@ nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann::json(*
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"competition_eval: score.json and map.png of a speed-run or maze-explorer run"};
+  botlab::cli::App app{"competition_eval: score.json and map.png of a speed-run or maze-explorer run"};
   std::string task, log_path, truth_path, out_dir;
   sim::MazeParams maze;
   int loops = 2;
   double waypoint_radius = 0.3;  // about half a tile: the robot went through the tile
   int64_t collisions = -1;
   std::vector<std::string> statuses;
-  app.add_option("--task", task, "speed-run or maze-explorer")->required()->check(CLI::IsMember({"speed-run", "maze-explorer"}));
+  app.add_option("--task", task, "speed-run or maze-explorer")->required()->check(botlab::cli::IsMember({"speed-run", "maze-explorer"}));
   app.add_option("--log", log_path, "the run's LCM log")->required();
   app.add_option("--truth", truth_path, "ground-truth .map of the world")->required();
   app.add_option("--out", out_dir, "write score.json and map.png here")->required();
@@ -49,12 +49,12 @@ int main(int argc, char** argv) {
   app.add_option("--columns", maze.columns, "maze tiles along x");
   app.add_option("--rows", maze.rows, "maze tiles along y");
   app.add_option("--openings", maze.extra_openings, "maze extra openings (sim.maze.extra_openings)");
-  app.add_option("--loops", loops, "speed run: loops of the circuit")->check(CLI::Range(1, 100));
+  app.add_option("--loops", loops, "speed run: loops of the circuit")->check(botlab::cli::Range(1, 100));
   app.add_option("--waypoint-radius", waypoint_radius,
                  "speed run: a circuit waypoint (tile centre) counts as passed this near (m)");
   app.add_option("--collisions", collisions, "collisions counted by mbot_sim (-1 = unknown)");
   app.add_option("--status", statuses, "a process's exit status, name=code (repeatable)");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
 
   evaluation::RunSummary run;
   OccupancyGrid truth;

@@ -27,7 +27,7 @@ nlohmann::json pose_json(const std::optional<Pose2D>& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"explore_eval: explored share, distance to home and time of a closed-loop exploration log"};
+  botlab::cli::App app{"explore_eval: explored share, distance to home and time of a closed-loop exploration log"};
   std::string log_path, truth_path, out_dir;
   Targets targets;
   int stride = 10;
@@ -35,11 +35,11 @@ int main(int argc, char** argv) {
   app.add_option("--truth", truth_path, "ground-truth .map of the world (walls > 0, free < 0)")->required();
   app.add_option("--out", out_dir, "write report.json and map.png here")->required();
   app.add_option("--min-explored", targets.min_explored_share, "target explored share of reachable free space")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(botlab::cli::Range(0.0, 1.0));
   app.add_option("--max-home-distance", targets.max_home_distance, "target final distance to home (m)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--path-stride", stride, "keep every n-th pose for the picture")->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+      ->check(botlab::cli::NonNegativeNumber);
+  app.add_option("--path-stride", stride, "keep every n-th pose for the picture")->check(botlab::cli::PositiveNumber);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
 
   RunSummary run;
   OccupancyGrid truth;

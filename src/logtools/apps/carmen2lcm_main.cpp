@@ -1,20 +1,20 @@
 // carmen2lcm IN OUT.lcm [--truth CORRECTED]: a CARMEN laser log (or the Intel JSON subset) to an
 // LCM log with LIDAR, MBOT_ODOMETRY and, from a corrected log, TRUE_POSE.
-#include <CLI/CLI.hpp>
+#include "common/cli.hpp"
 
 #include <cstdio>
 
 #include "logtools/carmen.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"carmen2lcm: convert a CARMEN log (FLASER, ODOM) or the Intel JSON subset to an LCM log"};
+  botlab::cli::App app{"carmen2lcm: convert a CARMEN log (FLASER, ODOM) or the Intel JSON subset to an LCM log"};
   std::string in, out, truth_path;
   bool use_odom = false;
   app.add_option("input", in, "CARMEN log (.clf/.log/.gz) or Intel JSON (.json)")->required();
   app.add_option("output", out, "LCM log to write")->required();
   app.add_option("--truth", truth_path, "corrected log (CARMEN or JSON): its poses become TRUE_POSE");
   app.add_flag("--use-odom-lines", use_odom, "also publish ODOM lines as MBOT_ODOMETRY (default: FLASER odometry only)");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   auto print_counts = [](const char* what, const botlab::logtools::CarmenLog& log) {
     std::printf("%s: %lld lines, %zu FLASER, %zu ODOM, %lld other, %lld comments, %lld malformed\n", what,
                 static_cast<long long>(log.lines), log.scans.size(), log.odometry.size(),

@@ -1,7 +1,7 @@
 // carmen_drift CORRECTED OUT.lcm [--seed N] [noise options]: a corrected CARMEN log (or the
 // Intel JSON subset) to an LCM log whose MBOT_ODOMETRY drifts (DriftModel) and whose TRUE_POSE
 // is the corrected pose, to measure SLAM against exact poses with bad odometry.
-#include <CLI/CLI.hpp>
+#include "common/cli.hpp"
 
 #include <cstdio>
 #include <deque>
@@ -12,7 +12,7 @@
 #include "logtools/odometry_drift.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"carmen_drift: a corrected CARMEN log to an LCM log with drifting odometry and TRUE_POSE"};
+  botlab::cli::App app{"carmen_drift: a corrected CARMEN log to an LCM log with drifting odometry and TRUE_POSE"};
   std::string in, out, times_from;
   botlab::logtools::DriftModel model;
   double heading_noise_deg = 2.5, heading_bias_deg = 0.25;
@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   app.add_option("--scale-bias", model.scale_bias, "translation scale bias (share)");
   app.add_option("--heading-noise", heading_noise_deg, "heading std dev per metre of a step (deg/m)");
   app.add_option("--heading-bias", heading_bias_deg, "heading bias (deg/m)");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   model.heading_noise = heading_noise_deg * std::numbers::pi / 180.0;
   model.heading_bias = heading_bias_deg * std::numbers::pi / 180.0;
   try {

@@ -1,5 +1,5 @@
 // log_info LOG: messages per channel, duration and rate of an LCM log; a truncated log is reported.
-#include <CLI/CLI.hpp>
+#include "common/cli.hpp"
 
 #include <cstdio>
 
@@ -7,10 +7,10 @@
 #include "logtools/log_stats.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"log_info: per-channel message counts and rates of an LCM log"};
+  botlab::cli::App app{"log_info: per-channel message counts and rates of an LCM log"};
   std::vector<std::string> logs;
   app.add_option("logs", logs, "LCM log files")->required();
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   int status = 0;
   for (const auto& path : logs) {
     try {

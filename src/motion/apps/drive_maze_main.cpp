@@ -9,19 +9,19 @@
 
 int main(int argc, char** argv) {
   using namespace botlab;
-  CLI::App app{"drive_maze: publish a waypoint circuit through the simulator's maze on CONTROLLER_PATH"};
+  botlab::cli::App app{"drive_maze: publish a waypoint circuit through the simulator's maze on CONTROLLER_PATH"};
   std::string url;
   add_lcm_url_option(app, url);
   int loops = 1;
   double timeout_s = 10.0;
-  app.add_option("--loops", loops, "times around the circuit")->check(CLI::Range(1, 100));
+  app.add_option("--loops", loops, "times around the circuit")->check(botlab::cli::Range(1, 100));
   double finish_timeout_s = 0.0;
   app.add_option("--timeout", timeout_s, "seconds to wait for a pose and the acknowledgement");
   app.add_option("--finish-timeout", finish_timeout_s, "seconds to wait for the robot to drive the path (0 = no limit)");
   sim::SimParams sim_params;
   params::Binder binder(app);
   binder.bind("sim", sim_params);
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     if (!binder.apply()) return 0;
     const sim::Maze maze = sim::Maze::generate(sim_params.maze);

@@ -4,17 +4,17 @@
 
 int main(int argc, char** argv) {
   using namespace botlab;
-  CLI::App app{"drive_square: publish an N-loop square path on CONTROLLER_PATH"};
+  botlab::cli::App app{"drive_square: publish an N-loop square path on CONTROLLER_PATH"};
   std::string url;
   add_lcm_url_option(app, url);
   int loops = 4;
   double side = 1.0, timeout_s = 10.0;
-  app.add_option("--loops", loops, "times around the square")->check(CLI::Range(1, 1000));
-  app.add_option("--side", side, "side length (m)")->check(CLI::Range(0.05, 100.0));
+  app.add_option("--loops", loops, "times around the square")->check(botlab::cli::Range(1, 1000));
+  app.add_option("--side", side, "side length (m)")->check(botlab::cli::Range(0.05, 100.0));
   double finish_timeout_s = 0.0;
   app.add_option("--timeout", timeout_s, "seconds to wait for a pose and the acknowledgement");
   app.add_option("--finish-timeout", finish_timeout_s, "seconds to wait for the robot to drive the path (0 = no limit)");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     LcmBus bus(resolve_lcm_url(url));
     return motion::drive_path(

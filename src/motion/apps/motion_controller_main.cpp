@@ -26,7 +26,7 @@ void on_signal(int) { g_stop = true; }
 
 int main(int argc, char** argv) {
   using namespace botlab;
-  CLI::App app{"mbot_motion_controller: carrot-following path controller (CONTROLLER_PATH -> MBOT_VEL_CMD)"};
+  botlab::cli::App app{"mbot_motion_controller: carrot-following path controller (CONTROLLER_PATH -> MBOT_VEL_CMD)"};
   std::string url;
   add_lcm_url_option(app, url);
   double duration_s = 0.0;
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   motion::MotionNodeParams params;
   params::Binder binder(app);
   binder.bind("motion", params);
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     if (!binder.apply()) return 0;
   } catch (const params::ParamError& e) {

@@ -2,7 +2,7 @@
 // corner cutting). Prints a line per problem (id, length found, optimal length, nodes expanded,
 // us) and a summary. Exits 1 if a problem is not solved optimally (relative error >= 1e-6), 2 on
 // a malformed file.
-#include <CLI/CLI.hpp>
+#include "common/cli.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -13,7 +13,7 @@
 using namespace botlab::planning;
 
 int main(int argc, char** argv) {
-  CLI::App app{"Moving AI grid benchmark: optimality and speed of the A* core"};
+  botlab::cli::App app{"Moving AI grid benchmark: optimality and speed of the A* core"};
   std::string map_path, scen_path;
   bool quiet = false;
   int repeat = 1;
@@ -23,8 +23,8 @@ int main(int argc, char** argv) {
   bool jps = false;
   app.add_flag("--jps", jps, "jump point search instead of A* (same optimal lengths)");
   app.add_option("--repeat", repeat, "solve every problem this many times (timing: the fastest)")
-      ->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+      ->check(botlab::cli::PositiveNumber);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   MovingAiMap map;
   std::vector<MovingAiProblem> problems;
   try {

@@ -1,9 +1,10 @@
 // astar_test: the six UMich botlab A* tests (data/botlab_astar/) with the real pass rules,
 // a pass/fail line per case and the timing statistics of the report's Fig. 8. Exits 1 if any case
 // fails, 2 on unreadable input.
-#include <CLI/CLI.hpp>
+#include "common/cli.hpp"
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -39,7 +40,7 @@ void print_block(const char* title, const std::vector<std::pair<std::string, Tim
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Runs the botlab A* test cases and prints Fig. 8's timing statistics"};
+  botlab::cli::App app{"Runs the botlab A* test cases and prints Fig. 8's timing statistics"};
   std::string data_dir = std::string(BOTLAB_DEFAULT_DATA_DIR) + "/botlab_astar";
   double robot_radius = 0.1;
   int repeats = 5;
@@ -48,12 +49,12 @@ int main(int argc, char** argv) {
   SearchParams params;
   app.add_option("--data-dir", data_dir, "directory with <name>.map and <name>_poses.txt");
   app.add_option("--robot-radius", robot_radius, "m, for the pass rule (clearance of every pose)");
-  app.add_option("--repeat", repeats, "plans per case; the median time counts")->check(CLI::PositiveNumber);
+  app.add_option("--repeat", repeats, "plans per case; the median time counts")->check(botlab::cli::PositiveNumber);
   app.add_option("--only", only, "run only these tests (convex, empty, filled, maze, narrow, wide)");
   app.add_flag("-v,--verbose", verbose, "print each path");
   params::Binder binder(app);
   binder.bind("planning", params);
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     if (!binder.apply()) {
       return 0;

@@ -29,19 +29,19 @@ void on_signal(int) { g_stop = true; }
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Frontier exploration: explore, return home, report EXPLORATION_STATUS"};
+  botlab::cli::App app{"Frontier exploration: explore, return home, report EXPLORATION_STATUS"};
   std::string url_flag;
   bool keep_running = false;
   double rate_hz = 10.0;
   add_lcm_url_option(app, url_flag);
   app.add_flag("--keep-running", keep_running, "keep running (and reporting) after COMPLETED or FAILED");
-  app.add_option("--rate", rate_hz, "state machine updates per second")->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--rate", rate_hz, "state machine updates per second")->check(botlab::cli::Range(1.0, 1000.0));
   ExplorationParams params;
   SearchParams search;
   params::Binder binder(app);
   binder.bind("exploration", params);
   binder.bind("planning", search, "planning.");  // flags --planning.<key> (keys overlap)
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     if (!binder.apply()) {
       return 0;

@@ -33,13 +33,13 @@ bool plausible(const mbot_lcm_msgs::pose2D_t& p, const PlausibleLimits& limits) 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"A* motion planning server: PATH_REQUEST -> CONTROLLER_PATH"};
+  botlab::cli::App app{"A* motion planning server: PATH_REQUEST -> CONTROLLER_PATH"};
   std::string url_flag;
   add_lcm_url_option(app, url_flag);
   SearchParams params;
   params::Binder binder(app);
   binder.bind("planning", params);
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     if (!binder.apply()) {
       return 0;

@@ -75,7 +75,7 @@ void sleep_s(double s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"rplidar_driver: SLAMTEC RPLidar A1 (serial) -> LIDAR"};
+  botlab::cli::App app{"rplidar_driver: SLAMTEC RPLidar A1 (serial) -> LIDAR"};
   std::string device = "/dev/rplidar", url;
   double duration_s = 0.0;
   RplidarParams params;
@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
   add_lcm_url_option(app, url);
   params::Binder binder(app);
   binder.bind("rplidar", params, "rplidar.");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     if (!binder.apply()) return 0;
     validate(params);

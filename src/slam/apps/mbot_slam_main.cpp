@@ -460,7 +460,7 @@ int run_live(const Options& o, const SlamParams& params, std::optional<Occupancy
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"mbot_slam: particle-filter SLAM (live on LCM, or --replay LOG)"};
+  botlab::cli::App app{"mbot_slam: particle-filter SLAM (live on LCM, or --replay LOG)"};
   Options o;
   SlamParams params;
   // The lidar mount comes from the robot model (urdf/mbot_classic.urdf); the config file or the
@@ -497,17 +497,15 @@ int main(int argc, char** argv) {
   app.add_option("--state-dir", o.state_dir,
                  "live: checkpoint map and pose here (atomically) and resume from it after a restart (kill -9)");
   app.add_option("--checkpoint-period", o.checkpoint_period, "live: seconds between checkpoints")
-      ->check(CLI::Range(0.1, 3600.0));
+      ->check(botlab::cli::Range(0.1, 3600.0));
   app.add_option("--relocalization-output", o.relocalization_file, "text file for the relocalized pose");
   app.add_flag("--continue-in-slam", o.continue_in_slam, "after relocalization switch to full SLAM (default: localization)");
   app.add_option("--particles-every", o.particles_every, "replay: keep the particles every n-th update (particles.txt)");
-  app.add_option("--skip-seconds", o.skip_seconds, "replay: ignore the first S seconds of the log")->check(CLI::NonNegativeNumber);
+  app.add_option("--skip-seconds", o.skip_seconds, "replay: ignore the first S seconds of the log")->check(botlab::cli::NonNegativeNumber);
   app.add_flag("--quiet", o.quiet, "no progress or summary output");
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
-    app.parse(argc, argv);
     if (!binder.apply()) return 0;
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mbot_slam: %s\n", e.what());
     return 2;

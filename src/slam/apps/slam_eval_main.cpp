@@ -2,7 +2,7 @@
 // file) at matching times, the Kümmerle relation error given a relations file, map quality
 // against a ground-truth .map, raw odometry's figures beside the estimate's, and pictures
 // reproducing the report's Figs. 4-6 plus error over time.
-#include <CLI/CLI.hpp>
+#include "common/cli.hpp"
 #include <mbot_lcm_msgs/pose2D_t.hpp>
 
 #include <cmath>
@@ -52,7 +52,7 @@ constexpr double kDeg = 180.0 / M_PI;
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"slam_eval: SLAM accuracy (pose error, relation error, map quality) and pictures"};
+  botlab::cli::App app{"slam_eval: SLAM accuracy (pose error, relation error, map quality) and pictures"};
   std::string log_path, estimate_path, reference_path, relations_path, map_path, truth_map_path, particles_path, out_dir;
   std::string align = "first";
   double max_gap = 0.2;
@@ -68,10 +68,10 @@ int main(int argc, char** argv) {
   app.add_option("--align", align,
                  "first: move the estimate so its first matched pose equals the reference; ls: rigid least-squares "
                  "fit of the positions; none")
-      ->check(CLI::IsMember({"first", "ls", "none"}));
+      ->check(botlab::cli::IsMember({"first", "ls", "none"}));
   app.add_option("--relation-tolerance", relation_tolerance, "a relation end matches an estimate within this time (s)");
   app.add_option("--max-gap", max_gap, "largest reference gap to interpolate across (s)");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     int bad = 0;
     const auto estimate_raw = parse_tum(read_text(estimate_path), &bad);

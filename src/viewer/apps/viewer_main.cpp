@@ -74,7 +74,7 @@ class ServerOutput : public botlab::viewer::BridgeOutput {
 
 int main(int argc, char** argv) {
   using namespace botlab;
-  CLI::App app{"botlab_viewer: live web viewer and MBot Bridge server (HTTP + WebSocket on one port)"};
+  botlab::cli::App app{"botlab_viewer: live web viewer and MBot Bridge server (HTTP + WebSocket on one port)"};
   std::string url;
   add_lcm_url_option(app, url);
   std::string web_root = std::string(BOTLAB_REPO_DIR) + "/src/viewer/web";
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   viewer::ViewerParams params;
   params::Binder binder(app);
   binder.bind("viewer", params);
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     if (!binder.apply()) return 0;
   } catch (const params::ParamError& e) {

@@ -17,6 +17,17 @@ function(botlab_unit_test_needs)
   add_dependencies(botlab_unit_tests ${ARGN})
 endfunction()
 
+# One precompiled header for every test: GoogleTest and the standard headers most tests use,
+# parsed once per build (it took 2-3 s of every test file's compile time). Tests include their
+# headers as before; the compiler takes these from the .gch.
+option(BOTLAB_TEST_PCH "Precompile GoogleTest for the tests" ON)
+if(BOTLAB_TEST_PCH AND NOT TARGET botlab_test_pch)
+  add_library(botlab_test_pch OBJECT ${PROJECT_SOURCE_DIR}/tests/support/test_pch.cpp)
+  target_link_libraries(botlab_test_pch PRIVATE GTest::gtest)
+  target_precompile_headers(botlab_test_pch PRIVATE <gtest/gtest.h> <cmath> <string> <vector> <memory> <functional>)
+  botlab_target_defaults(botlab_test_pch)
+endif()
+
 function(botlab_add_test name)
   cmake_parse_arguments(ARG "SERIAL" "LABEL;TIMEOUT" "SOURCES;DEPS" ${ARGN})
   if(NOT ARG_LABEL)
@@ -36,6 +47,9 @@ function(botlab_add_test name)
     BOTLAB_DATA_DIR="${BOTLAB_DATA_DIR}"
     BOTLAB_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
   botlab_target_defaults(${name})
+  if(BOTLAB_TEST_PCH)
+    target_precompile_headers(${name} REUSE_FROM botlab_test_pch)
+  endif()
   set(serial_property)
   if(ARG_SERIAL)
     set(serial_property RUN_SERIAL TRUE)

@@ -4,6 +4,7 @@
 #
 #   scripts/competition.sh speed-run     --out DIR [--seed N] [--maze-seed M] [--speed V] [--loops K]
 #   scripts/competition.sh maze-explorer --out DIR [--seed N] [--columns C --rows R]
+#   maze-explorer: [--reloc-seed N] [--no-relocalization]
 #   common: [--openings K] [--timeout S] [--lcm-url URL] [--sim-seed N] [--lidar-seed N] [--bin DIR] [--config FILE]
 #           [--sim-args "..."] [--slam-args "..."] [--motion-args "..."] [--exploration-args "..."]
 #
@@ -14,9 +15,12 @@
 #   noise. The run ends when the controller reports the path done.
 # maze-explorer: --seed N is the maze's seed (the simulator seeds are --sim-seed, --lidar-seed).
 # maze-explorer: the same stack with exploration instead of drive_maze (scripts/explore_sim.sh's
-#   closed-loop settings); the run ends when exploration exits. The relocalization part (teleport
-#   by the simulator, SLAM relocalizing via MBOT_SYSTEM_RESET, driving home again) is not built:
-#   score.json says so and reports reloc_home_error_* as null.
+#   closed-loop settings) until exploration reports COMPLETED at home. Then the second part: SLAM
+#   is switched to localization on the map it built (slam_reset, MBOT_SYSTEM_RESET), the simulator
+#   moves the robot to a random free pose (sim_teleport, seed --reloc-seed, default the --seed; the
+#   robot is not told), SLAM relocalizes globally (slam_reset without --retain-pose; mbot_slam
+#   runs with --relocalize-on-reset) and `exploration --return-home` drives home again.
+#   --no-relocalization skips the second part (score.json then reports it missing).
 # Writes DIR/world.{world,map,png} (ground truth), DIR/run.lcm, DIR/<process>.log, DIR/score.json
 # and DIR/map.png. Exit 0 when the task's targets were met, 1 when not, 2 on a usage or start-up
 # error, 3 when the deadline passed (scored all the same).
@@ -24,7 +28,7 @@ set -uo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BIN="$ROOT/build/bin"
-usage() { sed -n '2,21p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,26p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 TASK="${1:-}"
 case "$TASK" in
   speed-run|maze-explorer) shift ;;
@@ -45,8 +49,11 @@ SIM_SEED=1
 LIDAR_SEED=1
 CONFIG=""
 SIM_ARGS=""
+RELOCALIZE=1
+RELOC_SEED=""
 # The closed-loop settings of scripts/explore_sim.sh (reasons there): untempered SLAM likelihood,
-# 0.15 m planning clearance, 0.12 m carrot, 1.5 cm position tolerance.
+# 0.15 m planning clearance, 0.12 m carrot, 1.5 cm position tolerance; for the maze explorer also
+# a 2 deg final heading tolerance (home within 5 deg of the truth needs margin for the SLAM heading).
 SLAM_ARGS="--sensor.likelihood_scale 1"
 EXPLORATION_ARGS="--planning.min_distance_to_obstacle 0.15"
 MOTION_ARGS=""
@@ -67,6 +74,8 @@ while [ $# -gt 0 ]; do
     --bin) BIN="$2"; shift 2 ;;
     --config) CONFIG="$2"; shift 2 ;;
     --sim-args) SIM_ARGS="$2"; shift 2 ;;
+    --reloc-seed) RELOC_SEED="$2"; shift 2 ;;
+    --no-relocalization) RELOCALIZE=0; shift ;;
     --slam-args) SLAM_ARGS="$2"; shift 2 ;;
     --motion-args) MOTION_ARGS="$2"; shift 2 ;;
     --exploration-args) EXPLORATION_ARGS="$2"; shift 2 ;;
@@ -88,8 +97,11 @@ else
   MAZE_SEED="$SEED"
   [ -n "$TIMEOUT" ] || TIMEOUT=1800
   [ -n "$CONFIG" ] && MOTION_ARGS="--config $CONFIG $MOTION_ARGS"
-  MOTION_ARGS="--carrot.lookahead 0.12 --carrot.position_tolerance 0.015 $MOTION_ARGS"
+  MOTION_ARGS="--carrot.lookahead 0.12 --carrot.position_tolerance 0.015 --carrot.heading_tolerance_deg 2 $MOTION_ARGS"
   PROGS="mbot_sim mbot_lcm_serial mbot_slam mbot_motion_controller exploration sim_world_tool competition_eval"
+  PROGS="$PROGS slam_reset sim_teleport"
+  [ -n "$RELOC_SEED" ] || RELOC_SEED="$SEED"
+  SLAM_ARGS="--relocalize-on-reset --relocalization-output $OUT/relocalized_pose.txt $SLAM_ARGS"
 fi
 for prog in $PROGS; do
   [ -x "$BIN/$prog" ] || { echo "competition.sh: $BIN/$prog missing (build first: scripts/setup.sh)" >&2; exit 2; }
@@ -192,26 +204,59 @@ if [ "$TASK" = speed-run ]; then
   done
   sleep 1  # the robot standing at the end, in the log
 else
+  start deadline sleep "$TIMEOUT"
+  # wait_for NAME: until process NAME exits (RESULT says how), another exits early or the deadline.
+  wait_for() {
+    local want="$1" finished status name
+    RESULT=""
+    while [ -z "$RESULT" ]; do
+      finished=""
+      wait -n -p finished "${PIDS[@]}"
+      status=$?
+      for name in "${!PIDS[@]}"; do
+        if [ "${PIDS[$name]}" = "$finished" ]; then
+          unset "PIDS[$name]"
+          STATUS[$name]=$status
+          case "$name" in
+            "$want") RESULT="$want exited with $status" ;;
+            deadline) RESULT="deadline of $TIMEOUT s passed"; RUN_STATUS=3 ;;
+            *) RESULT="$name exited early with $status (see $OUT/$name.log)"; RUN_STATUS=1 ;;
+          esac
+        fi
+      done
+      [ -n "$finished" ] || { RESULT="wait failed"; RUN_STATUS=1; }
+    done
+  }
   # shellcheck disable=SC2086
   start exploration "$BIN/exploration" --lcm-url "$URL" $EXPLORATION_ARGS
-  start deadline sleep "$TIMEOUT"
-  while [ -z "$RESULT" ]; do
-    finished=""
-    wait -n -p finished "${PIDS[@]}"
-    status=$?
-    for name in "${!PIDS[@]}"; do
-      if [ "${PIDS[$name]}" = "$finished" ]; then
-        unset "PIDS[$name]"
-        STATUS[$name]=$status
-        case "$name" in
-          exploration) RESULT="exploration exited with $status" ;;
-          deadline) RESULT="deadline of $TIMEOUT s passed"; RUN_STATUS=3 ;;
-          *) RESULT="$name exited early with $status (see $OUT/$name.log)"; RUN_STATUS=1 ;;
-        esac
+  wait_for exploration
+  if [ "$RELOCALIZE" -eq 1 ] && [ "$RUN_STATUS" -eq 0 ] && [ "${STATUS[exploration]}" -eq 0 ]; then
+    say "explored and home after $((SECONDS - T0)) s: freezing the map, moving the robot, relocalizing"
+    RESULT=""
+    if ! "$BIN/slam_reset" --lcm-url "$URL" --mode localization_only --retain-pose >"$OUT/slam_reset.log" 2>&1; then
+      RESULT="slam_reset (freeze the map) failed, see $OUT/slam_reset.log"; RUN_STATUS=1
+    elif ! POSE=$("$BIN/sim_teleport" --lcm-url "$URL" --random --seed "$RELOC_SEED" --sim.world "$OUT/world.world" \
+                  2>"$OUT/sim_teleport.log"); then
+      RESULT="sim_teleport failed, see $OUT/sim_teleport.log"; RUN_STATUS=1
+    else
+      say "robot moved to $POSE (x y theta)"
+      RELOCALIZED_BEFORE=$(grep -c "relocalized at" "$OUT/slam.log")
+      if ! "$BIN/slam_reset" --lcm-url "$URL" --mode localization_only >>"$OUT/slam_reset.log" 2>&1; then
+        RESULT="slam_reset (relocalize) failed, see $OUT/slam_reset.log"; RUN_STATUS=1
       fi
-    done
-    [ -n "$finished" ] || { RESULT="wait failed"; RUN_STATUS=1; }
-  done
+      while [ -z "$RESULT" ] && [ "$(grep -c "relocalized at" "$OUT/slam.log")" -le "$RELOCALIZED_BEFORE" ]; do
+        [ $((SECONDS - T0)) -ge "$TIMEOUT" ] && { RESULT="deadline of $TIMEOUT s passed while relocalizing"; RUN_STATUS=3; }
+        kill -0 "${PIDS[slam]}" 2>/dev/null || { RESULT="slam exited while relocalizing"; RUN_STATUS=1; }
+        sleep 0.1
+      done
+    fi
+    if [ -z "$RESULT" ]; then
+      say "$(grep "relocalized at" "$OUT/slam.log" | tail -1 | sed 's/^.*mbot_slam: //'); driving home"
+      # shellcheck disable=SC2086
+      start home "$BIN/exploration" --lcm-url "$URL" --return-home $EXPLORATION_ARGS
+      wait_for home
+    fi
+  fi
 fi
 say "$RESULT after $((SECONDS - T0)) s; stopping the stack"
 stop_all

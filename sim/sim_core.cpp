@@ -56,4 +56,12 @@ StepOutput SimCore::step() {
   return out;
 }
 
+bool SimCore::teleport(const Pose2D& pose) {
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) return false;
+  if (world_.clearance(pose.x, pose.y, footprint_radius_) < footprint_radius_) return false;
+  robot_->set_true_pose(Pose2D{pose.x, pose.y, wrap_angle(pose.theta)});
+  return true;
+}
+
+
 }  // namespace botlab::sim

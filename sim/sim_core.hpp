@@ -43,6 +43,10 @@ class SimCore {
   /// Steps in which the robot's footprint would have entered a wall (the robot is held back).
   int64_t collisions() const { return collisions_; }
   const LidarSim& lidar() const { return lidar_; }
+  /// Puts the robot at `pose` (the true pose only: the Pico, its odometry and the lidar are not
+  /// told, as when the robot is picked up). False, and nothing changes, for a non-finite pose or
+  /// one where the footprint would overlap a wall.
+  bool teleport(const Pose2D& pose);
   /// Off: no scans (another lidar model, such as the emulated RPLidar on a pty, takes over).
   void set_lidar_enabled(bool enabled) { lidar_enabled_ = enabled; }
 

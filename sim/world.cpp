@@ -11,6 +11,7 @@
 #include "common/map_file.hpp"
 #include "common/raycast.hpp"
 #include "common/segment.hpp"
+#include "sim/rng.hpp"
 
 namespace botlab::sim {
 
@@ -263,6 +264,36 @@ void save_ground_truth(const World& world, const std::string& stem, double meter
   }
   viz::GridImage image(grid, 3);
   image.save(stem + ".png");
+}
+
+std::optional<Pose2D> random_free_pose(const World& world, double clearance, uint64_t seed, Point2 from) {
+  constexpr double kStep = 0.05;
+  const Bounds b = world.bounds();
+  const int w = static_cast<int>(std::ceil((b.max_x - b.min_x) / kStep)) + 1;
+  const int h = static_cast<int>(std::ceil((b.max_y - b.min_y) / kStep)) + 1;
+  const auto at = [&](int x, int y) { return Point2{b.min_x + x * kStep, b.min_y + y * kStep}; };
+  const auto roomy = [&](Point2 p) { return world.clearance(p.x, p.y, clearance) >= clearance; };
+  const int sx = static_cast<int>(std::lround((from.x - b.min_x) / kStep));
+  const int sy = static_cast<int>(std::lround((from.y - b.min_y) / kStep));
+  if (sx < 0 || sy < 0 || sx >= w || sy >= h || !roomy(at(sx, sy))) return std::nullopt;
+  // Flood the lattice from `from` through positions with room.
+  std::vector<uint8_t> seen(static_cast<size_t>(w) * h, 0);
+  std::vector<int> reachable{sy * w + sx};
+  seen[reachable[0]] = 1;
+  for (size_t k = 0; k < reachable.size(); ++k) {
+    const int x = reachable[k] % w, y = reachable[k] / w;
+    constexpr int kDx[4] = {1, -1, 0, 0}, kDy[4] = {0, 0, 1, -1};
+    for (int d = 0; d < 4; ++d) {
+      const int nx = x + kDx[d], ny = y + kDy[d];
+      if (nx < 0 || ny < 0 || nx >= w || ny >= h || seen[ny * w + nx]) continue;
+      seen[ny * w + nx] = 1;
+      if (roomy(at(nx, ny))) reachable.push_back(ny * w + nx);
+    }
+  }
+  Rng rng(seed);
+  const int cell = reachable[rng.below(reachable.size())];
+  const Point2 p = at(cell % w, cell / w);
+  return Pose2D{p.x, p.y, rng.uniform(-std::numbers::pi, std::numbers::pi)};
 }
 
 }  // namespace botlab::sim

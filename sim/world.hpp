@@ -9,12 +9,14 @@
 //   polygon x1 y1 x2 y2 x3 y3 ...      a closed polygon (at least 3 vertices)
 // Anything else (unknown keyword, missing or extra numbers, non-finite values, a zero-length
 // wall) is a WorldError "file:line: problem".
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "common/occupancy_grid.hpp"
+#include "common/pose2d.hpp"
 
 namespace botlab::sim {
 
@@ -65,6 +67,11 @@ class World {
 /// Loads a world: ".map" files as grids (load_map_file), anything else as a vector world file.
 /// Throws WorldError naming the file (and line) on any problem.
 World load_world(const std::string& path);
+
+/// A pose drawn uniformly from the free space the robot can reach from `from`: positions that keep
+/// `clearance` from every wall and connect to `from` through such positions (on a 5 cm lattice, so
+/// never inside a closed box), heading uniform. nullopt if `from` itself has no such room.
+std::optional<Pose2D> random_free_pose(const World& world, double clearance, uint64_t seed, Point2 from);
 World parse_world_text(const std::string& text, const std::string& source_name = "<world>");
 /// The vector-world text of a segment world (one `wall` line per segment).
 std::string world_to_text(const World& world);

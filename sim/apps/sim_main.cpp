@@ -5,7 +5,11 @@
 // tell it from the robot. The same SimCore runs the offline mode (make_logs).
 // --lidar-pty PATH: the RPLidar A1 is emulated on a second pty instead (sim/rplidar_emulator.hpp),
 // so the real rplidar_driver publishes LIDAR, as on the robot.
+#include <mbot_lcm_msgs/pose2D_t.hpp>
+
 #include <atomic>
+#include <cmath>
+#include <optional>
 #include <csignal>
 #include <spdlog/spdlog.h>
 #include <thread>
@@ -85,6 +89,12 @@ int main(int argc, char** argv) {
     }
     std::fflush(stdout);
 
+    // SIM_TELEPORT: the robot is picked up and put down elsewhere (the maze explorer's second part).
+    std::optional<Pose2D> teleport;
+    int64_t teleports_refused = 0;
+    bus.subscribe<mbot_lcm_msgs::pose2D_t>(channels::kSimTeleport,
+                                           [&](const mbot_lcm_msgs::pose2D_t& m) { teleport = Pose2D{m.x, m.y, m.theta}; });
+
     const int64_t mono_start = monotonic_us();
     uint8_t rx[4096];
     uint8_t tx[protocol::FirmwareLink::kMaxTelemetryBytes];
@@ -99,6 +109,17 @@ int main(int argc, char** argv) {
         ++late_steps;  // more than 20 ms behind the wall clock
       }
       for (std::size_t n; (n = pty.read_some(rx, sizeof rx)) > 0;) link.receive(rx, n);
+      bus.handle_timeout(0);
+      if (teleport) {
+        if (core.teleport(*teleport)) {
+          spdlog::info("mbot_sim: teleported to ({:.3f}, {:.3f}, {:.1f} deg)", teleport->x, teleport->y,
+                       teleport->theta * 180.0 / M_PI);
+        } else {
+          spdlog::warn("mbot_sim: teleport to ({}, {}, {}) refused: not a free pose ({} refused)", teleport->x,
+                       teleport->y, teleport->theta, ++teleports_refused);
+        }
+        teleport.reset();
+      }
       const sim::StepOutput out = core.step();
       const std::size_t n = link.encode_telemetry(tx, sizeof tx);
       if (n > 0) pty.write_all(tx, n);

@@ -30,6 +30,9 @@ inline constexpr const char* kMessageConfirm = "MSG_CONFIRM";        // mbot_mes
 inline constexpr const char* kPathRequest = "PATH_REQUEST";          // planner_request_t
 inline constexpr const char* kExplorationStatus = "EXPLORATION_STATUS";  // exploration_status_t
 inline constexpr const char* kTruePose = "TRUE_POSE";                // pose2D_t, ground truth
+
+// Simulator only (botlab's own).
+inline constexpr const char* kSimTeleport = "SIM_TELEPORT";          // pose2D_t: put the robot there
 inline constexpr const char* kConeArray = "MBOT_CONE_ARRAY";         // mbot_cone_array_t
 inline constexpr const char* kAprilTagArray = "MBOT_APRILTAG_ARRAY";  // mbot_apriltag_array_t
 

@@ -85,9 +85,20 @@ void RunRecorder::add(const LogEvent& ev) {
       ++s.decode_failures;
       return;
     }
+    if (!s.teleported()) s.true_before_teleport = stamped(*m);
     s.last_true = stamped(*m);
     if (s.completed_us >= 0 && !s.true_at_completed) s.true_at_completed = s.last_true;
     if (true_count_++ % stride_ == 0) s.true_path.push_back(*s.last_true);
+  } else if (ch == channels::kSimTeleport) {
+    const auto m = ev.decode<mbot_lcm_msgs::pose2D_t>();
+    if (!m) {
+      ++s.decode_failures;
+      return;
+    }
+    if (!s.teleported()) {
+      s.teleported_us = ev.timestamp;
+      s.teleport_target = Pose2D{m->x, m->y, m->theta};
+    }
   } else if (ch == channels::kSlamPose) {
     const auto m = ev.decode<mbot_lcm_msgs::pose2D_t>();
     if (!m || !std::isfinite(m->x) || !std::isfinite(m->y) || !std::isfinite(m->theta)) {
@@ -118,6 +129,10 @@ void RunRecorder::add(const LogEvent& ev) {
     auto first = [&](int64_t& at) {
       if (at < 0) at = ev.timestamp;
     };
+    if (s.teleported()) {
+      if (m->state == exploration_status_t::STATE_RETURNING_HOME) first(s.reloc_returning_us);
+      if (m->state == exploration_status_t::STATE_COMPLETED_EXPLORATION) first(s.reloc_completed_us);
+    }
     switch (m->state) {
       case exploration_status_t::STATE_EXPLORING_MAP: first(s.exploring_us); break;
       case exploration_status_t::STATE_RETURNING_HOME: first(s.returning_us); break;
@@ -161,7 +176,13 @@ RunEvaluation evaluate_run(const RunSummary& run, const OccupancyGrid& truth, co
   if (run.true_at_completed) e.home_distance_at_completed = distance(*e.home, run.true_at_completed->pose);
   if (run.last_slam) e.slam_error_at_end = distance(run.last_slam->pose, *e.final_true_pose);
   e.coverage = compute_coverage(truth, {e.home->x, e.home->y}, *run.final_map);
-  for (size_t i = 1; i < run.true_path.size(); ++i) e.driven_distance += distance(run.true_path[i - 1].pose, run.true_path[i].pose);
+  for (size_t i = 1; i < run.true_path.size(); ++i) {
+    const double step = distance(run.true_path[i - 1].pose, run.true_path[i].pose);
+    // The teleport's jump is not driven: skip it (a step far beyond the robot's top speed).
+    const double dt = static_cast<double>(run.true_path[i].utime - run.true_path[i - 1].utime) * 1e-6;
+    if (run.teleported() && step > 0.2 + 2.0 * std::max(0.0, dt)) continue;
+    e.driven_distance += step;
+  }
   e.driven_distance += distance(run.true_path.back().pose, *e.final_true_pose);
   if (run.completed()) {
     if (run.exploring_us >= 0) e.exploring_s = static_cast<double>(run.completed_us - run.exploring_us) * 1e-6;

@@ -62,6 +62,14 @@ struct RunSummary {
   std::vector<StampedPose> slam_path;      // SLAM_POSE (every path_stride-th)
   std::optional<StampedPose> last_true, last_slam;  // the latest of each
   std::optional<StampedPose> true_at_completed;     // the first TRUE_POSE logged after COMPLETED
+  // The maze explorer's second part: the robot moved by the simulator (SIM_TELEPORT), SLAM
+  // relocalizing, then the drive home.
+  int64_t teleported_us = -1;                       // first SIM_TELEPORT
+  std::optional<StampedPose> true_before_teleport;  // the last TRUE_POSE before it
+  std::optional<Pose2D> teleport_target;
+  int64_t reloc_returning_us = -1;   // first EXPLORATION_STATUS in RETURNING_HOME after the teleport
+  int64_t reloc_completed_us = -1;   // first EXPLORATION_STATUS in COMPLETED after the teleport
+  bool teleported() const { return teleported_us >= 0; }
 
   bool completed() const { return completed_us >= 0; }
   bool failed() const { return failed_us >= 0; }
@@ -100,7 +108,7 @@ struct RunEvaluation {
   std::optional<Pose2D> final_true_pose;
   double exploring_s = -1.0;                  // EXPLORING_MAP entered -> COMPLETED
   double total_s = -1.0;                      // first logged event -> COMPLETED
-  double driven_distance = 0.0;               // m, along TRUE_POSE
+  double driven_distance = 0.0;               // m, along TRUE_POSE (not across a teleport)
   bool explored_ok = false, home_ok = false;
   bool passed() const { return completed && explored_ok && home_ok; }
 };

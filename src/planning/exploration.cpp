@@ -71,6 +71,11 @@ void ExplorationStateMachine::fail(const std::string& reason, ExplorationOutput&
   emit(out, now, ExplorationStatusCode::kFailed);
 }
 
+void ExplorationStateMachine::return_home_to(const Pose2D& home) {
+  home_ = home;
+  return_home_only_ = true;
+}
+
 ExplorationOutput ExplorationStateMachine::update(const ExplorationInput& in) {
   ExplorationOutput out;
   const int64_t now = in.now_us;
@@ -105,9 +110,9 @@ ExplorationOutput ExplorationStateMachine::update(const ExplorationInput& in) {
       out.log.push_back("waiting for a map with free space around the robot");
     }
   } else if (state_ == ExplorationState::kInitializing && have_map_ && pose_) {
-    home_ = pose_;
+    if (!return_home_only_) home_ = pose_;
     out.log.push_back(fmt::format("home is ({:.3f}, {:.3f})", home_->x, home_->y));
-    enter(ExplorationState::kExploringMap, out, now);
+    enter(return_home_only_ ? ExplorationState::kReturningHome : ExplorationState::kExploringMap, out, now);
   }
   if (state_ == ExplorationState::kExploringMap) {
     step_exploring(out, now, map_changed);

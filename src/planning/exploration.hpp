@@ -107,6 +107,9 @@ class ExplorationStateMachine {
   ExplorationStateMachine(ExplorationParams params = {}, SearchParams search = {});
 
   ExplorationOutput update(const ExplorationInput& input);
+  /// No exploring: once a map and a pose are in, RETURNING_HOME to `home` (the maze explorer's
+  /// drive home after the robot was moved and SLAM relocalized). Call before the first update.
+  void return_home_to(const Pose2D& home);
 
   ExplorationState state() const { return state_; }
   bool finished() const { return state_ == ExplorationState::kCompleted || state_ == ExplorationState::kFailed; }
@@ -141,6 +144,7 @@ class ExplorationStateMachine {
   bool have_map_ = false;
   std::optional<Pose2D> pose_;
   std::optional<Pose2D> home_;
+  bool return_home_only_ = false;
   ExplorationState state_ = ExplorationState::kInitializing;
   Phase phase_ = Phase::kSelect;
   Pose2D target_;

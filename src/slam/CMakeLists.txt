@@ -5,4 +5,5 @@ botlab_library(botlab_slam
   PUBLIC_DEPS botlab_common)
 
 botlab_executable(mbot_slam SOURCES apps/mbot_slam_main.cpp apps/slam_runner.cpp DEPS botlab_slam botlab_viz nlohmann_json::nlohmann_json)
+botlab_executable(slam_reset SOURCES apps/slam_reset_main.cpp DEPS botlab_common)
 botlab_executable(slam_eval SOURCES apps/slam_eval_main.cpp DEPS botlab_slam botlab_viz nlohmann_json::nlohmann_json)

@@ -121,7 +121,16 @@ void SlamSystem::reset(Mode mode, bool retain_pose) {
   relocalizing_ = false;
   action_.reset();
   last_scan_time_ = INT64_MIN;
-  if (!(map_fixed_ && (mode == Mode::kLocalizationOnly || mode == Mode::kFullSlam))) {
+  // The map stays for the modes that use one: localization (on the map given or the map built
+  // so far, now fixed) and full SLAM continuing on a given map or with the pose retained.
+  // Anything else starts a new, empty map.
+  const bool keep_map = mode == Mode::kLocalizationOnly || (mode == Mode::kFullSlam && (map_fixed_ || retain_pose));
+  if (keep_map) {
+    if (mode == Mode::kLocalizationOnly && !map_fixed_) {
+      map_fixed_ = true;
+      sensor_.set_map(map_);  // the likelihood field of the map as it stands
+    }
+  } else {
     map_fixed_ = false;
     map_ = Mapper::make_grid(params_.mapping);
     sensor_.set_map(map_);

@@ -84,7 +84,10 @@ class SlamSystem {
   SlamSystem(const SlamParams& params, Mode mode);
 
   Mode mode() const { return mode_; }
-  /// Switches mode (MBOT_SYSTEM_RESET). Keeps map and pose if retain_pose, else restarts.
+  /// Switches mode (MBOT_SYSTEM_RESET). Keeps the pose if retain_pose, else starts at the
+  /// origin (or relocalizes, after request_relocalization()). Localization keeps the map (given or
+  /// built so far) and fixes it; full SLAM keeps it if it was given or retain_pose; other modes,
+  /// and full SLAM without retain_pose, start a new map.
   void reset(Mode mode, bool retain_pose);
   /// A known map (localization-only, or full SLAM continuing on it). Throws on an empty grid.
   void set_map(const OccupancyGrid& map);

@@ -182,6 +182,27 @@ TEST(ExplorationStateMachine, CompletesOnlyWhenStoppedAtHome) {
   EXPECT_EQ(far.state(), ExplorationState::kReturningHome);
 }
 
+// After relocalization the robot is driven home without exploring (the maze explorer's end).
+TEST(ExplorationStateMachine, ReturnHomeOnlyPlansHomeFromWhereTheRobotIsWithoutExploring) {
+  const OccupancyGrid world = make_world();
+  ExplorationStateMachine m;
+  const Pose2D home{0.5, 0.5, 0.0};
+  m.return_home_to(home);
+  const Pose2D robot{4.0, 3.0, 1.0};  // in room C, frontiers all around (the map is the world)
+  const ExplorationOutput out = m.update(input_at(0, &world, robot));
+  EXPECT_EQ(m.state(), ExplorationState::kReturningHome);
+  EXPECT_FALSE(has_status(out, ExplorationState::kExploringMap, ExplorationStatusCode::kComplete));
+  ASSERT_TRUE(out.path);
+  EXPECT_LT(distance(out.path->poses.front(), robot), 1e-9);
+  EXPECT_LT(distance(out.path->poses.back(), home), 0.06);
+  EXPECT_EQ(m.home()->x, home.x);
+  // Stopped at home: COMPLETED.
+  m.update(input_at(kSecond, nullptr, Pose2D{0.51, 0.5, 0.0}));
+  m.update(input_at(3 * kSecond, nullptr, Pose2D{0.51, 0.5, 0.0}));
+  EXPECT_EQ(m.state(), ExplorationState::kCompleted);
+  EXPECT_EQ(m.targets_visited(), 0);
+}
+
 TEST(ExplorationStateMachine, FailsWithAReasonWhenNoFrontierIsReachable) {
   // The only unknown space lies past a corridor too narrow for the robot.
   std::vector<std::string> rows(21, std::string(60, '#'));

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "common/channels.hpp"
 #include "common/lcm_log.hpp"
@@ -10,6 +11,9 @@
 #include "motion/paths.hpp"
 #include "sim/offline.hpp"
 #include "sim/scenarios.hpp"
+#include "firmware/control/calibration.hpp"
+#include "sim/firmware_robot.hpp"
+#include "sim/sim_core.hpp"
 #include "sim/square_figures.hpp"
 
 using namespace botlab;
@@ -169,4 +173,62 @@ TEST(Offline, WallsStopTheRobot) {
   EXPECT_GT(r.collisions, 0);
   EXPECT_LT(r.final_true_pose.x, 1.0 - 0.9 * default_robot_model().footprint_radius);
   EXPECT_GT(r.final_odometry.x, r.final_true_pose.x) << "ideal odometry keeps counting (wheels spin)";
+}
+
+// The maze explorer's kidnapping: SIM_TELEPORT moves the true pose only.
+TEST(SimCoreTeleport, MovesTheTruePoseButNotTheOdometry) {
+  SimParams params;
+  const World room = parse_world_text("box 0 0 4 4\n");  // walls at x, y = +-2
+  const double r = default_robot_model().footprint_radius;
+  // The simulator's robot (the firmware's odometry from the encoders), standing still.
+  SimCore core(params, LidarParams{}, room,
+               std::make_unique<FirmwareRobot>(plant::PlantParams{}, firmware::FirmwareParams{},
+                                               firmware::table2_calibration(), Pose2D{}, 1),
+               Pose2D{}, r);
+  for (int i = 0; i < 10; ++i) core.step();
+  const auto odometry_before = core.robot().telemetry().odometry;
+  ASSERT_TRUE(core.teleport(Pose2D{1.0, -1.0, 4.0}));
+  EXPECT_DOUBLE_EQ(core.robot().true_pose().x, 1.0);
+  EXPECT_DOUBLE_EQ(core.robot().true_pose().y, -1.0);
+  EXPECT_NEAR(core.robot().true_pose().theta, 4.0 - 2 * M_PI, 1e-12);
+  core.step();
+  EXPECT_NEAR(core.robot().telemetry().odometry.x, odometry_before.x, 1e-9);
+  EXPECT_NEAR(core.robot().telemetry().odometry.y, odometry_before.y, 1e-9);
+  EXPECT_NEAR(core.robot().true_pose().x, 1.0, 1e-6);
+}
+
+TEST(SimCoreTeleport, RefusesWallsAndNonFinitePoses) {
+  SimParams params;
+  const World room = parse_world_text("box 0 0 4 4\n");
+  const double r = default_robot_model().footprint_radius;
+  SimCore core(params, LidarParams{}, room, std::make_unique<IdealRobot>(Pose2D{}), Pose2D{}, r);
+  EXPECT_FALSE(core.teleport(Pose2D{2.0 - 0.5 * r, 0.0, 0.0}));  // footprint through the wall
+  EXPECT_FALSE(core.teleport(Pose2D{std::nan(""), 0.0, 0.0}));
+  EXPECT_FALSE(core.teleport(Pose2D{0.0, 0.0, INFINITY}));
+  EXPECT_DOUBLE_EQ(core.robot().true_pose().x, 0.0);
+}
+
+TEST(RandomFreePose, KeepsClearOfWallsStaysReachableAndDependsOnTheSeed) {
+  // A 4 m room with a closed 1 m box in the middle: the box's inside is free but unreachable.
+  const World room = parse_world_text("box 0 0 4 4\nbox 0 0 1 1\n");
+  const Point2 home{-1.5, -1.5};
+  std::set<std::pair<double, double>> seen;
+  for (uint64_t seed = 1; seed <= 200; ++seed) {
+    const auto p = random_free_pose(room, 0.2, seed, home);
+    ASSERT_TRUE(p);
+    EXPECT_GE(room.clearance(p->x, p->y, 0.2), 0.2);
+    EXPECT_LE(std::abs(p->x), 2.0 - 0.2 + 1e-9);
+    EXPECT_LE(std::abs(p->y), 2.0 - 0.2 + 1e-9);
+    EXPECT_FALSE(std::abs(p->x) < 0.5 && std::abs(p->y) < 0.5) << "inside the closed box: " << p->x << ", " << p->y;
+    const auto again = random_free_pose(room, 0.2, seed, home);
+    EXPECT_EQ(again->x, p->x);  // the same seed, the same pose
+    EXPECT_EQ(again->theta, p->theta);
+    seen.insert({p->x, p->y});
+  }
+  EXPECT_GT(seen.size(), 150u);
+  EXPECT_FALSE(random_free_pose(room, 0.2, 1, Point2{1.95, 0.0}));  // no room at the start
+  // Started inside the box, it stays inside.
+  const auto inside = random_free_pose(room, 0.2, 3, Point2{0.0, 0.0});
+  ASSERT_TRUE(inside);
+  EXPECT_TRUE(std::abs(inside->x) < 0.5 && std::abs(inside->y) < 0.5);
 }

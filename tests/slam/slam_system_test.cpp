@@ -2,7 +2,9 @@
 // trajectory, with biased and noisy odometry.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "slam/evaluation.hpp"
@@ -123,6 +125,76 @@ TEST(SlamSystem, RelocalizationFindsThePose) {
   EXPECT_LT(std::abs(angle_diff(truth.theta, slam.relocalization().pose.theta)), 3 * M_PI / 180);
   const Pose2D end_truth = truth_at(log, slam.pose().utime);
   EXPECT_LT(distance(end_truth, slam.pose().pose), 0.05);
+}
+
+// Feeds the scans of `log` that end in [from_us, to_us) with the odometry up to them.
+void feed(SlamSystem& slam, const SyntheticLog& log, int64_t from_us, int64_t to_us, size_t& oi) {
+  for (const LaserScan& scan : log.scans) {
+    if (scan.end_time() < from_us || scan.end_time() >= to_us) continue;
+    while (oi < log.odometry.size() && log.odometry[oi].utime <= scan.end_time() + 20000) slam.add_odometry(log.odometry[oi++]);
+    slam.process_scan(scan);
+  }
+}
+
+// The maze explorer's second part: SLAM switched (MBOT_SYSTEM_RESET) from full SLAM to
+// localization relocalizes on the map it has built, and leaves that map as it is.
+TEST(SlamSystem, ResetToLocalizationRelocalizesOnTheMapBuiltSoFar) {
+  const OccupancyGrid world = make_world(kCell);
+  SyntheticOptions o;
+  o.duration = 30.0;
+  const SyntheticLog log = make_log(world, o);
+  SlamSystem slam(world_params(), Mode::kFullSlam);
+  slam.set_initial_pose(log.truth.front().pose);
+  const int64_t t0 = log.scans.front().end_time();
+  const int64_t half = t0 + 18'000'000;
+  size_t oi = 0;
+  feed(slam, log, t0, half, oi);
+  const OccupancyGrid built = slam.map();
+  EXPECT_GE(map_quality(built, world).precision, 0.9);
+  slam.reset(Mode::kLocalizationOnly, false);
+  slam.request_relocalization();
+  feed(slam, log, half, INT64_MAX, oi);
+  ASSERT_TRUE(slam.relocalization().converged);
+  const Pose2D truth = truth_at(log, slam.relocalization().utime);
+  EXPECT_LT(distance(truth, slam.relocalization().pose), 0.05);
+  EXPECT_LT(std::abs(angle_diff(truth.theta, slam.relocalization().pose.theta)), 3 * M_PI / 180);
+  const Pose2D end_truth = truth_at(log, slam.pose().utime);
+  EXPECT_LT(distance(end_truth, slam.pose().pose), 0.05);
+  EXPECT_EQ(slam.map().cells(), built.cells());  // localization does not map
+}
+
+TEST(SlamSystem, ResetToLocalizationRetainingThePoseKeepsMapAndPose) {
+  const OccupancyGrid world = make_world(kCell);
+  SyntheticOptions o;
+  o.duration = 25.0;
+  const SyntheticLog log = make_log(world, o);
+  SlamSystem slam(world_params(), Mode::kFullSlam);
+  slam.set_initial_pose(log.truth.front().pose);
+  const int64_t t0 = log.scans.front().end_time();
+  const int64_t half = t0 + 15'000'000;
+  size_t oi = 0;
+  feed(slam, log, t0, half, oi);
+  const OccupancyGrid built = slam.map();
+  slam.reset(Mode::kLocalizationOnly, true);
+  feed(slam, log, half, INT64_MAX, oi);
+  EXPECT_FALSE(slam.relocalizing());
+  const Pose2D end_truth = truth_at(log, slam.pose().utime);
+  EXPECT_LT(distance(end_truth, slam.pose().pose), 0.05);
+  EXPECT_EQ(slam.map().cells(), built.cells());
+}
+
+// Full SLAM anew (no pose retained) starts a new map.
+TEST(SlamSystem, ResetToFullSlamWithoutThePoseStartsANewMap) {
+  const OccupancyGrid world = make_world(kCell);
+  SyntheticOptions o;
+  o.duration = 8.0;
+  const SyntheticLog log = make_log(world, o);
+  SlamSystem slam(world_params(), Mode::kFullSlam);
+  size_t oi = 0;
+  feed(slam, log, INT64_MIN, INT64_MAX, oi);
+  ASSERT_TRUE(std::any_of(slam.map().cells().begin(), slam.map().cells().end(), [](int8_t c) { return c != 0; }));
+  slam.reset(Mode::kFullSlam, false);
+  EXPECT_TRUE(std::all_of(slam.map().cells().begin(), slam.map().cells().end(), [](int8_t c) { return c == 0; }));
 }
 
 TEST(SlamSystem, ReplayIsDeterministic) {

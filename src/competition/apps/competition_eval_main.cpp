@@ -2,7 +2,9 @@
 // and the world's ground truth, judged from TRUE_POSE: writes score.json and map.png to --out.
 // Speed run: the drive_maze circuit of the maze (--seed/--columns/--rows, as the simulator built
 // it) driven --loops times. Maze explorer: exploration COMPLETED, the share of the reachable free
-// space the final SLAM map explored, and the final distance to home. Both: SLAM error against
+// space the final SLAM map explored, and the distance to home after exploring; then, when the
+// simulator moved the robot (SIM_TELEPORT), the distance to home after the relocalized drive home.
+// Both: SLAM error against
 // TRUE_POSE throughout (max, RMS), map precision/recall, collisions (--collisions, counted by
 // mbot_sim), the processes' exit statuses (--status name=code). Exit 0 when the task's targets
 // were met, 1 when not, 2 on unusable input.
@@ -70,8 +72,25 @@ int main(int argc, char** argv) {
   }
   const Pose2D home = *ev.home;
   const Pose2D final_pose = *ev.final_true_pose;
-  const competition::HomeError home_err = competition::home_error(final_pose, home);
-  const slam::PoseErrorReport slam_err = slam::pose_error(run.slam_path, run.true_path);
+  // Maze explorer with its second part: home after exploring is judged where the robot stood when
+  // it was moved; home after relocalization at the end. SLAM is not judged while it relocalizes
+  // (from the teleport until the drive home starts); its error when the drive starts is reported.
+  const bool teleported = run.teleported();
+  const Pose2D explored_end = teleported && run.true_before_teleport ? run.true_before_teleport->pose : final_pose;
+  const competition::HomeError home_err = competition::home_error(explored_end, home);
+  std::optional<competition::HomeError> reloc_err;
+  if (teleported && run.reloc_completed_us >= 0) reloc_err = competition::home_error(final_pose, home);
+  std::vector<StampedPose> judged_slam;
+  std::optional<slam::PoseErrorReport> reloc_slam_err;
+  for (const StampedPose& p : run.slam_path) {
+    const bool relocalizing = teleported && p.utime >= run.teleported_us &&
+                              (run.reloc_returning_us < 0 || p.utime < run.reloc_returning_us);
+    if (!relocalizing) judged_slam.push_back(p);
+    if (teleported && run.reloc_returning_us >= 0 && p.utime >= run.reloc_returning_us && !reloc_slam_err) {
+      reloc_slam_err = slam::pose_error(std::vector<StampedPose>{p}, run.true_path);
+    }
+  }
+  const slam::PoseErrorReport slam_err = slam::pose_error(judged_slam, run.true_path);
   const slam::MapQuality mq = slam::map_quality(*run.final_map, truth);
 
   nlohmann::json j;
@@ -99,12 +118,21 @@ int main(int argc, char** argv) {
     if (!completed) missed.push_back("loops");
     if (!(duration >= 0.0 && duration <= 30.0 * loops)) missed.push_back("duration <= 30 s a loop");
   } else {
-    completed = ev.completed && ev.coverage.explored_share >= 0.95 && home_err.distance_m <= 0.05;
-    duration = ev.total_s;
+    completed = ev.completed && ev.coverage.explored_share >= 0.95 && home_err.distance_m <= 0.05 &&
+                (!teleported || (reloc_err && reloc_err->distance_m <= 0.05));
+    duration = teleported ? (run.reloc_completed_us >= 0
+                                 ? static_cast<double>(run.reloc_completed_us - run.first_event_us) * 1e-6
+                                 : -1.0)
+                          : ev.total_s;
     j["loop_times_s"] = nlohmann::json::array();
     if (!completed) missed.push_back("completed");
     if (ev.coverage.explored_share < 0.98) missed.push_back("explored >= 98 %");
     if (home_err.distance_m > 0.03 || home_err.heading_deg > 5.0) missed.push_back("home within 3 cm / 5 deg");
+    if (!teleported) {
+      missed.push_back("relocalization run (the robot was not moved)");
+    } else if (!reloc_err || reloc_err->distance_m > 0.03 || reloc_err->heading_deg > 5.0) {
+      missed.push_back("home within 3 cm / 5 deg after relocalization");
+    }
   }
   if (!(max_slam >= 0.0 && max_slam <= 0.03 && max_slam_deg <= 5.0)) missed.push_back("SLAM error <= 3 cm / 5 deg");
   if (mq.precision < 0.95 || mq.recall < 0.95) missed.push_back("map precision and recall >= 0.95");
@@ -117,9 +145,20 @@ int main(int argc, char** argv) {
   j["map_recall"] = mq.recall;
   j["home_error_m"] = home_err.distance_m;
   j["home_error_deg"] = home_err.heading_deg;
-  j["reloc_home_error_m"] = nullptr;  // relocalization after a teleport: not built
-  j["reloc_home_error_deg"] = nullptr;
-  j["relocalization"] = "not built";
+  j["reloc_home_error_m"] = reloc_err ? nlohmann::json(reloc_err->distance_m) : nlohmann::json(nullptr);
+  j["reloc_home_error_deg"] = reloc_err ? nlohmann::json(reloc_err->heading_deg) : nlohmann::json(nullptr);
+  if (task == "maze-explorer") {
+    nlohmann::json r;
+    r["teleported"] = teleported;
+    if (run.teleport_target) r["teleported_to"] = {run.teleport_target->x, run.teleport_target->y, run.teleport_target->theta};
+    r["relocalized_after_s"] = teleported && run.reloc_returning_us >= 0
+                                   ? nlohmann::json(static_cast<double>(run.reloc_returning_us - run.teleported_us) * 1e-6)
+                                   : nlohmann::json(nullptr);
+    r["slam_error_when_driving_home_m"] =
+        reloc_slam_err && reloc_slam_err->translation.count > 0 ? nlohmann::json(reloc_slam_err->translation.max) : nlohmann::json(nullptr);
+    r["home_reached"] = teleported && run.reloc_completed_us >= 0;
+    j["relocalization"] = r;
+  }
   j["max_slam_error_m"] = max_slam;
   j["rms_slam_error_m"] = slam_err.translation.count > 0 ? slam_err.translation.rms : -1.0;
   j["max_slam_error_deg"] = max_slam_deg;
@@ -154,10 +193,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   fmt::print("competition_eval: {} seed {} {}x{} | {} | {:.1f} s{} | explored {:.1f} % | map P {:.3f} R {:.3f} | "
-             "home {:.3f} m {:.1f} deg | SLAM max {:.3f} m rms {:.3f} m | collisions {} | {}\n",
+             "home {:.3f} m {:.1f} deg{} | SLAM max {:.3f} m rms {:.3f} m | collisions {} | {}\n",
              task, seed, maze.columns, maze.rows, completed ? "completed" : "NOT completed", duration,
              task == "speed-run" ? fmt::format(" (loops {})", fmt::join(j["loop_times_s"].get<std::vector<double>>(), ", ")) : "",
              100.0 * ev.coverage.explored_share, mq.precision, mq.recall, home_err.distance_m, home_err.heading_deg,
+             reloc_err ? fmt::format(", after relocalization {:.3f} m {:.1f} deg", reloc_err->distance_m, reloc_err->heading_deg)
+                       : std::string(teleported ? ", relocalization: home not reached" : ""),
              max_slam, slam_err.translation.count > 0 ? slam_err.translation.rms : -1.0, collisions,
              missed.empty() ? "targets met" : "missed: " + fmt::format("{}", fmt::join(missed, "; ")));
   return missed.empty() ? 0 : 1;

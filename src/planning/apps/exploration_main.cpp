@@ -35,6 +35,13 @@ int main(int argc, char** argv) {
   double rate_hz = 10.0;
   add_lcm_url_option(app, url_flag);
   app.add_flag("--keep-running", keep_running, "keep running (and reporting) after COMPLETED or FAILED");
+  bool return_home = false;
+  double home_x = 0.0, home_y = 0.0, home_theta = 0.0;
+  app.add_flag("--return-home", return_home,
+               "do not explore: drive home (--home-x/-y/-theta, default the SLAM origin) and report COMPLETED there");
+  app.add_option("--home-x", home_x, "--return-home: home x (m, SLAM frame)");
+  app.add_option("--home-y", home_y, "--return-home: home y (m)");
+  app.add_option("--home-theta", home_theta, "--return-home: home heading (rad)");
   app.add_option("--rate", rate_hz, "state machine updates per second")->check(botlab::cli::Range(1.0, 1000.0));
   ExplorationParams params;
   SearchParams search;
@@ -56,6 +63,7 @@ int main(int argc, char** argv) {
   try {
     LcmBus bus(url);
     ExplorationStateMachine machine(params, search);
+    if (return_home) machine.return_home_to(Pose2D{home_x, home_y, home_theta});
     std::optional<mbot_lcm_msgs::occupancy_grid_t> pending_map;
     ExplorationInput input;
     bus.subscribe<mbot_lcm_msgs::occupancy_grid_t>(channels::kSlamMap,

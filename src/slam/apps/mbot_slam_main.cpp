@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -47,7 +48,7 @@ struct Options {
   std::string map_file, replay_log, output_dir = "out/slam", lcm_url, save_map, pose_channel = "auto";
   std::string initial_pose_text, relocalization_file, state_dir;
   double checkpoint_period = 2.0;
-  bool initial_pose_from_truth = false, continue_in_slam = false, quiet = false;
+  bool initial_pose_from_truth = false, continue_in_slam = false, quiet = false, relocalize_on_reset = false;
   int particles_every = 0;
   double skip_seconds = 0.0;
   std::optional<int> num_particles, hit_odds, miss_odds;
@@ -349,7 +350,10 @@ int run_live(const Options& o, const SlamParams& params, std::optional<Occupancy
     }
     if (!recorded && s.relocalization().converged) {
       recorded = true;
-      write_relocalization(o.relocalization_file.empty() ? "relocalized_pose.txt" : o.relocalization_file, s.relocalization());
+      const RelocalizationResult& r = s.relocalization();
+      std::fprintf(stderr, "mbot_slam: relocalized at (%.3f, %.3f, %.1f deg) after %d updates, %.1f s\n", r.pose.x,
+                   r.pose.y, r.pose.theta * 180.0 / M_PI, r.updates, static_cast<double>(r.utime - r.started) * 1e-6);
+      write_relocalization(o.relocalization_file.empty() ? "relocalized_pose.txt" : o.relocalization_file, r);
       if (o.continue_in_slam) runner.slam().reset(Mode::kFullSlam, true);
     }
   };
@@ -360,6 +364,7 @@ int run_live(const Options& o, const SlamParams& params, std::optional<Occupancy
     if (runner.slam().mode() == Mode::kMappingOnly) runner.on_external_pose(m, now_utime());
   });
   int64_t resets_rejected = 0;
+  int64_t last_status = 0;  // SLAM_STATUS: every second, and at once after a reset
   bus.subscribe<mbot_lcm_msgs::mbot_slam_reset_t>(channels::kSystemReset, [&](const mbot_lcm_msgs::mbot_slam_reset_t& m) {
     const Mode next = mode_from_code(m.slam_mode);
     if (next == Mode::kInvalid) {
@@ -377,23 +382,39 @@ int run_live(const Options& o, const SlamParams& params, std::optional<Occupancy
         return;
       }
     }
-    if (next == Mode::kLocalizationOnly && !map) {
+    // Localization without a map file runs on the map SLAM has: the one given, or built so far.
+    const OccupancyGrid& current = runner.slam().map();
+    const bool have_map = !current.empty() && std::any_of(current.cells().begin(), current.cells().end(),
+                                                          [](int8_t c) { return c != 0; });
+    if (next == Mode::kLocalizationOnly && m.slam_map_location.empty() && !have_map && !map) {
       ++resets_rejected;
       std::fprintf(stderr, "mbot_slam: reset to localization_only needs a map\n");
       return;
     }
-    if (m.retain_pose) {
-      runner.slam().reset(next, true);
-      if (!m.slam_map_location.empty()) runner.slam().set_map(*map);
+    if (!m.slam_map_location.empty()) {  // a new map: start over on it
+      if (m.retain_pose) {
+        runner.slam().reset(next, true);
+      } else {
+        runner.rebuild(next);
+      }
+      runner.slam().set_map(*map);
+    } else if (m.retain_pose || next == Mode::kLocalizationOnly) {
+      if (next == Mode::kLocalizationOnly && !have_map) runner.slam().set_map(*map);
+      runner.slam().reset(next, m.retain_pose);  // keeps the map the mode uses
     } else {
-      runner.rebuild(next);
-      if (map && (next == Mode::kLocalizationOnly || !m.slam_map_location.empty())) runner.slam().set_map(*map);
+      runner.rebuild(next);  // a new map
     }
-    std::fprintf(stderr, "mbot_slam: mode %s\n", mode_name(next));
+    const bool relocalize = o.relocalize_on_reset && !m.retain_pose &&
+                            (next == Mode::kLocalizationOnly || (next == Mode::kFullSlam && !m.slam_map_location.empty()));
+    if (relocalize) {
+      runner.slam().request_relocalization();
+      recorded = false;
+    }
+    std::fprintf(stderr, "mbot_slam: mode %s%s\n", mode_name(next), relocalize ? ", relocalizing" : "");
+    last_status = 0;
   });
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  int64_t last_status = 0;
   std::fprintf(stderr, "mbot_slam: %s on %s\n", mode_name(runner.slam().mode()), resolve_lcm_url(o.lcm_url).c_str());
   // A line for the user every 5 s: what SLAM is doing and how well.
   constexpr int64_t kReportPeriod = 5'000'000;
@@ -499,6 +520,9 @@ int main(int argc, char** argv) {
   app.add_option("--checkpoint-period", o.checkpoint_period, "live: seconds between checkpoints")
       ->check(botlab::cli::Range(0.1, 3600.0));
   app.add_option("--relocalization-output", o.relocalization_file, "text file for the relocalized pose");
+  app.add_flag("--relocalize-on-reset", o.relocalize_on_reset,
+               "an MBOT_SYSTEM_RESET to localization_only without retain_pose relocalizes globally on the map "
+               "(the map file given, or the map built so far) instead of starting at the origin");
   app.add_flag("--continue-in-slam", o.continue_in_slam, "after relocalization switch to full SLAM (default: localization)");
   app.add_option("--particles-every", o.particles_every, "replay: keep the particles every n-th update (particles.txt)");
   app.add_option("--skip-seconds", o.skip_seconds, "replay: ignore the first S seconds of the log")->check(botlab::cli::NonNegativeNumber);

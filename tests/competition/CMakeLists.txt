@@ -10,3 +10,9 @@ add_test(NAME competition_maze_explorer_small
     --seed 2 --columns 3 --rows 3 --openings 0 --exploration-args "--planning.min_distance_to_obstacle 0.15 --scan_time_s 2" --timeout 300 --bin ${PROJECT_BINARY_DIR}/bin --lcm-url udpm://239.255.76.67:7802?ttl=0)
 set_tests_properties(competition_speed_run_small competition_maze_explorer_small PROPERTIES
   LABELS competition RUN_SERIAL TRUE TIMEOUT 420)
+
+# The maze explorer with its relocalization part, checked from score.json (integration: in CI).
+botlab_add_test(competition_system_test SOURCES competition_system_test.cpp DEPS nlohmann_json::nlohmann_json
+  LABEL integration TIMEOUT 420 SERIAL)
+add_dependencies(competition_system_test mbot_sim mbot_lcm_serial mbot_slam exploration mbot_motion_controller
+  sim_world_tool competition_eval slam_reset sim_teleport)

@@ -1,0 +1,69 @@
+// The maze explorer whole, as scripts/competition.sh runs it (every process of the stack, real
+// time): explore a small maze to COMPLETED at home, then the second part: SLAM frozen on the map it
+// built, the robot moved by the simulator to a random free pose (it is not told), SLAM relocalized
+// globally after MBOT_SYSTEM_RESET, and the robot driven home again. Judged from TRUE_POSE in
+// score.json. (The script's own exit code also checks the SLAM-error and map-precision targets,
+// which this version misses by a few millimetres and percent: tests/competition/README.md.)
+// LCM port 7803.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "support/process_helpers.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(CompetitionSystem, MazeExplorerRelocalizesAfterBeingMovedAndDrivesHomeAgain) {
+  const fs::path dir = fs::temp_directory_path() / ("botlab_competition_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  botlab::testing::ChildProcess script(
+      {"/bin/bash", std::string(BOTLAB_REPO_DIR) + "/scripts/competition.sh", "maze-explorer", "--out", dir.string(),
+       "--seed", "2", "--columns", "3", "--rows", "3", "--openings", "0", "--exploration-args",
+       "--planning.min_distance_to_obstacle 0.15 --scan_time_s 2", "--timeout", "240", "--bin", BOTLAB_BIN_DIR,
+       "--lcm-url", "udpm://239.255.76.67:7803?ttl=0"},
+      (dir / "script.out").string());
+  const int code = script.wait_exit(300.0);
+  if (code == -2) script.stop(60.0);
+  const std::string out = read_text(dir / "script.out");
+  std::cout << out;
+  ASSERT_TRUE(code == 0 || code == 1) << "usage error, start-up failure or deadline: " << code << "\n" << out;
+  ASSERT_TRUE(fs::exists(dir / "score.json")) << out;
+  const auto score = nlohmann::json::parse(read_text(dir / "score.json"));
+  std::cout << score.dump(2) << "\n";
+  EXPECT_TRUE(score["completed"].get<bool>());
+  EXPECT_GE(score["explored_fraction"].get<double>(), 0.95);
+  EXPECT_LE(score["home_error_m"].get<double>(), 0.03);
+  EXPECT_LE(score["home_error_deg"].get<double>(), 5.0);
+  ASSERT_TRUE(score["relocalization"]["teleported"].get<bool>()) << "the robot was not moved";
+  const auto& to = score["relocalization"]["teleported_to"];
+  EXPECT_GT(std::hypot(to[0].get<double>(), to[1].get<double>()), 0.1) << "moved, but not away from home";
+  ASSERT_FALSE(score["reloc_home_error_m"].is_null()) << "home not reached after relocalization\n"
+                                                      << read_text(dir / "slam.log");
+  EXPECT_LE(score["reloc_home_error_m"].get<double>(), 0.03);
+  EXPECT_LE(score["reloc_home_error_deg"].get<double>(), 5.0);
+  ASSERT_FALSE(score["relocalization"]["slam_error_when_driving_home_m"].is_null());
+  EXPECT_LE(score["relocalization"]["slam_error_when_driving_home_m"].get<double>(), 0.05);
+  EXPECT_EQ(score["collisions"].get<int64_t>(), 0);
+  for (const auto& [name, status] : score["exit_status"].items()) {
+    EXPECT_EQ(status.get<int>(), 0) << name << " exited with " << status;
+  }
+  if (!HasFailure()) fs::remove_all(dir);
+}

@@ -5,10 +5,8 @@
 botlab_add_test(faults_unit_test
   SOURCES utime_overflow_test.cpp map_file_faults_test.cpp serial_resync_test.cpp clock_jump_test.cpp
           plausibility_test.cpp lcm_bus_faults_test.cpp path_sender_test.cpp checkpoint_test.cpp
-          ${PROJECT_SOURCE_DIR}/src/slam/apps/slam_runner.cpp
   DEPS botlab_motion slam_test_support botlab_planning botlab_sim_world botlab_firmware_host
   LABEL unit TIMEOUT 120)
-target_include_directories(faults_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/src/slam/apps)
 
 botlab_add_test(faults_process_test
   SOURCES signal_exit_test.cpp process_faults_test.cpp

@@ -13,7 +13,7 @@
 
 #include "common/conversions.hpp"
 #include "common/stamp_gate.hpp"
-#include "slam_runner.hpp"
+#include "slam/slam_runner.hpp"
 #include "synthetic_world.hpp"
 
 namespace botlab::slam {

@@ -32,7 +32,7 @@
 #include "slam/checkpoint.hpp"
 #include "slam/evaluation.hpp"
 #include "common/grid_crop.hpp"
-#include "slam_runner.hpp"
+#include "slam/slam_runner.hpp"
 
 namespace {
 
@@ -372,45 +372,29 @@ int run_live(const Options& o, const SlamParams& params, std::optional<Occupancy
       std::fprintf(stderr, "mbot_slam: MBOT_SYSTEM_RESET with unknown slam_mode %d ignored\n", m.slam_mode);
       return;
     }
+    std::optional<OccupancyGrid> new_map;
     if (!m.slam_map_location.empty()) {
       try {
-        map = load_map_file(m.slam_map_location);
-        map_path = m.slam_map_location;
+        new_map = load_map_file(m.slam_map_location);
       } catch (const std::exception& e) {
         ++resets_rejected;
         std::fprintf(stderr, "mbot_slam: reset refused: %s\n", e.what());
         return;
       }
     }
-    // Localization without a map file runs on the map SLAM has: the one given, or built so far.
-    const OccupancyGrid& current = runner.slam().map();
-    const bool have_map = !current.empty() && std::any_of(current.cells().begin(), current.cells().end(),
-                                                          [](int8_t c) { return c != 0; });
-    if (next == Mode::kLocalizationOnly && m.slam_map_location.empty() && !have_map && !map) {
+    const SlamRunner::ResetResult r = runner.reset(next, m.retain_pose != 0, new_map ? &*new_map : nullptr,
+                                                   map ? &*map : nullptr, o.relocalize_on_reset);
+    if (!r.accepted) {
       ++resets_rejected;
-      std::fprintf(stderr, "mbot_slam: reset to localization_only needs a map\n");
+      std::fprintf(stderr, "mbot_slam: reset to %s refused: %s\n", mode_name(next), r.refusal.c_str());
       return;
     }
-    if (!m.slam_map_location.empty()) {  // a new map: start over on it
-      if (m.retain_pose) {
-        runner.slam().reset(next, true);
-      } else {
-        runner.rebuild(next);
-      }
-      runner.slam().set_map(*map);
-    } else if (m.retain_pose || next == Mode::kLocalizationOnly) {
-      if (next == Mode::kLocalizationOnly && !have_map) runner.slam().set_map(*map);
-      runner.slam().reset(next, m.retain_pose);  // keeps the map the mode uses
-    } else {
-      runner.rebuild(next);  // a new map
+    if (new_map) {
+      map = std::move(new_map);
+      map_path = m.slam_map_location;
     }
-    const bool relocalize = o.relocalize_on_reset && !m.retain_pose &&
-                            (next == Mode::kLocalizationOnly || (next == Mode::kFullSlam && !m.slam_map_location.empty()));
-    if (relocalize) {
-      runner.slam().request_relocalization();
-      recorded = false;
-    }
-    std::fprintf(stderr, "mbot_slam: mode %s%s\n", mode_name(next), relocalize ? ", relocalizing" : "");
+    if (r.relocalizing) recorded = false;
+    std::fprintf(stderr, "mbot_slam: mode %s%s\n", mode_name(next), r.relocalizing ? ", relocalizing" : "");
     last_status = 0;
   });
   std::signal(SIGINT, on_signal);

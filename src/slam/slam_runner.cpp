@@ -1,4 +1,6 @@
-#include "slam_runner.hpp"
+#include "slam/slam_runner.hpp"
+
+#include <algorithm>
 
 #include "common/conversions.hpp"
 #include "common/time.hpp"
@@ -16,6 +18,40 @@ SlamRunner::SlamRunner(const SlamParams& params, Mode mode)
 void SlamRunner::rebuild(Mode mode) {
   slam_ = std::make_unique<SlamSystem>(params_, mode);
   pending_.clear();
+}
+
+SlamRunner::ResetResult SlamRunner::reset(Mode next, bool retain_pose, const OccupancyGrid* new_map,
+                                          const OccupancyGrid* fallback_map, bool relocalize) {
+  ResetResult r;
+  if (next == Mode::kInvalid) {
+    r.refusal = "unknown mode";
+    return r;
+  }
+  const OccupancyGrid& current = slam_->map();
+  const bool have_map =
+      !current.empty() && std::any_of(current.cells().begin(), current.cells().end(), [](int8_t c) { return c != 0; });
+  if (next == Mode::kLocalizationOnly && new_map == nullptr && !have_map && fallback_map == nullptr) {
+    r.refusal = "localization_only needs a map (none given, none built)";
+    return r;
+  }
+  if (new_map != nullptr) {  // a new map: start over on it
+    if (retain_pose) {
+      slam_->reset(next, true);
+    } else {
+      rebuild(next);
+    }
+    slam_->set_map(*new_map);
+  } else if (retain_pose || next == Mode::kLocalizationOnly) {
+    if (next == Mode::kLocalizationOnly && !have_map) slam_->set_map(*fallback_map);
+    slam_->reset(next, retain_pose);  // keeps the map the mode uses
+  } else {
+    rebuild(next);  // a new map
+  }
+  r.accepted = true;
+  r.relocalizing = relocalize && !retain_pose &&
+                   (next == Mode::kLocalizationOnly || (next == Mode::kFullSlam && new_map != nullptr));
+  if (r.relocalizing) slam_->request_relocalization();
+  return r;
 }
 
 void SlamRunner::on_odometry(const mbot_lcm_msgs::pose2D_t& msg, int64_t arrival_utime) {

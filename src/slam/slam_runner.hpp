@@ -30,6 +30,19 @@ class SlamRunner {
   /// Replaces the system (mode switch without retaining anything, e.g. a new map).
   void rebuild(Mode mode);
 
+  /// An MBOT_SYSTEM_RESET as docs/protocol.md §2 describes it. `new_map`: the map of the
+  /// message's slam_map_location, loaded by the caller (nullptr for none); `fallback_map`: a map
+  /// the process was given (--map), used for localization when SLAM has none; `relocalize`: a
+  /// reset to localization without retain_pose relocalizes globally instead of starting at the
+  /// origin (mbot_slam --relocalize-on-reset).
+  struct ResetResult {
+    bool accepted = false;
+    bool relocalizing = false;
+    std::string refusal;  // why not accepted
+  };
+  ResetResult reset(Mode next, bool retain_pose, const OccupancyGrid* new_map, const OccupancyGrid* fallback_map,
+                    bool relocalize);
+
   /// arrival_utime: when the message arrived (now_utime() live, the event's time in a replay);
   /// stamps are judged against it (SlamSystem::add_odometry, common/stamp_gate.hpp).
   void on_odometry(const mbot_lcm_msgs::pose2D_t& msg, int64_t arrival_utime);

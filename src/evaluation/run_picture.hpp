@@ -1,6 +1,7 @@
 #pragma once
 // The picture of a closed-loop run: its final SLAM map cropped to what was observed, the SLAM
-// path (orange) and the true path (blue), home (green) and where the robot really ended (red).
+// path (orange) and the true path (blue), home (green) and where the robot really ended (red); in
+// the maze explorer also where the simulator put the robot (red), the paths broken at the jump.
 #include <string>
 
 #include "evaluation/closed_loop_eval.hpp"

@@ -11,8 +11,8 @@ add_test(NAME competition_maze_explorer_small
 set_tests_properties(competition_speed_run_small competition_maze_explorer_small PROPERTIES
   LABELS competition RUN_SERIAL TRUE TIMEOUT 420)
 
-# The maze explorer with its relocalization part, checked from score.json (integration: in CI).
+# A small world of each task, checked from score.json (integration: in CI).
 botlab_add_test(competition_system_test SOURCES competition_system_test.cpp DEPS nlohmann_json::nlohmann_json
   LABEL integration TIMEOUT 420 SERIAL)
 add_dependencies(competition_system_test mbot_sim mbot_lcm_serial mbot_slam exploration mbot_motion_controller
-  sim_world_tool competition_eval slam_reset sim_teleport)
+  sim_world_tool competition_eval slam_reset sim_teleport drive_maze)

@@ -1,10 +1,13 @@
-// The maze explorer whole, as scripts/competition.sh runs it (every process of the stack, real
-// time): explore a small maze to COMPLETED at home, then the second part: SLAM frozen on the map it
+// The competition's tasks whole, as scripts/competition.sh runs them (every process of the stack,
+// real time), judged from TRUE_POSE in score.json.
+// Speed run: two loops of a small maze's circuit, every waypoint passed, within 30 s a loop, no
+// collision.
+// Maze explorer: explore a small maze to COMPLETED at home, then the second part: SLAM frozen on the map it
 // built, the robot moved by the simulator to a random free pose (it is not told), SLAM relocalized
 // globally after MBOT_SYSTEM_RESET, and the robot driven home again. Judged from TRUE_POSE in
 // score.json. (The script's own exit code also checks the SLAM-error and map-precision targets,
 // which this version misses by a few millimetres and percent: tests/competition/README.md.)
-// LCM port 7803.
+// LCM ports 7803-7804.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -30,10 +33,43 @@ std::string read_text(const fs::path& p) {
 
 }  // namespace
 
-TEST(CompetitionSystem, MazeExplorerRelocalizesAfterBeingMovedAndDrivesHomeAgain) {
-  const fs::path dir = fs::temp_directory_path() / ("botlab_competition_" + std::to_string(getpid()));
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("botlab_competition_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
+  return dir;
+}
+
+TEST(CompetitionSystem, SpeedRunDrivesTwoLoopsOfTheCircuitWithoutACollision) {
+  const fs::path dir = fresh_dir("speed");
+  botlab::testing::ChildProcess script(
+      {"/bin/bash", std::string(BOTLAB_REPO_DIR) + "/scripts/competition.sh", "speed-run", "--out", dir.string(), "--seed",
+       "2", "--columns", "3", "--rows", "3", "--loops", "2", "--timeout", "120", "--bin", BOTLAB_BIN_DIR, "--lcm-url",
+       "udpm://239.255.76.67:7804?ttl=0"},
+      (dir / "script.out").string());
+  const int code = script.wait_exit(180.0);
+  if (code == -2) script.stop(60.0);
+  const std::string out = read_text(dir / "script.out");
+  std::cout << out;
+  ASSERT_TRUE(code == 0 || code == 1) << "usage error, start-up failure or deadline: " << code << "\n" << out;
+  ASSERT_TRUE(fs::exists(dir / "score.json")) << out;
+  const auto score = nlohmann::json::parse(read_text(dir / "score.json"));
+  std::cout << score.dump(2) << "\n";
+  EXPECT_TRUE(score["completed"].get<bool>());
+  EXPECT_EQ(score["loops_done"].get<int>(), 2);
+  EXPECT_EQ(score["waypoints_passed"].get<int>(), 2 * score["waypoints_per_loop"].get<int>());
+  EXPECT_GT(score["duration_s"].get<double>(), 0.0);
+  EXPECT_LE(score["duration_s"].get<double>(), 60.0);
+  EXPECT_EQ(score["collisions"].get<int64_t>(), 0);
+  EXPECT_LE(score["max_slam_error_m"].get<double>(), 0.10) << "SLAM lost on the way";
+  for (const auto& [name, status] : score["exit_status"].items()) {
+    EXPECT_EQ(status.get<int>(), 0) << name << " exited with " << status;
+  }
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+TEST(CompetitionSystem, MazeExplorerRelocalizesAfterBeingMovedAndDrivesHomeAgain) {
+  const fs::path dir = fresh_dir("explorer");
   botlab::testing::ChildProcess script(
       {"/bin/bash", std::string(BOTLAB_REPO_DIR) + "/scripts/competition.sh", "maze-explorer", "--out", dir.string(),
        "--seed", "2", "--columns", "3", "--rows", "3", "--openings", "0", "--exploration-args",

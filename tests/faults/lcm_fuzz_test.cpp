@@ -264,15 +264,20 @@ TEST(LcmFuzz, MbotSlam) {
   run_case(c, 7923, [&](LcmBus& bus) {
     std::atomic<int64_t> newest{0};
     bus.subscribe<m::pose2D_t>(channels::kSlamPose, [&](const m::pose2D_t& p) { newest = p.utime; });
-    // Back to full SLAM from a clean start (the fuzz may have switched modes), then a short drive.
+    // Back to full SLAM from a clean start (the fuzz may have switched modes, to mapping-only
+    // for one, which publishes no pose), then a short drive. The reset is sent again every second:
+    // LCM is UDP, and right after the flood SLAM's receive buffer may still be full and drop it.
     m::mbot_slam_reset_t r{};
-    r.utime = now_utime();
     r.slam_mode = 3;
     r.retain_pose = false;
-    bus.publish(channels::kSystemReset, r);
     const int64_t t0 = now_utime();
     int64_t t = t0;
+    int ticks = 0;
     return faults::spin_until(bus, 15.0, [&] { return newest > t0; }, [&] {
+      if (ticks++ % 20 == 0) {
+        r.utime = now_utime();
+        bus.publish(channels::kSystemReset, r);
+      }
       for (int k = 0; k < 5; ++k) {
         t += 20'000;
         bus.publish(channels::kOdometry, pose(0.0, 0.0, t));

@@ -11,6 +11,11 @@ foreach(var BOTLAB_BIN_REL_DIR BOTLAB_DATA_REL_DIR BOTLAB_UNIT_REL_DIR)
 endforeach()
 set(BOTLAB_BINDIR "${BOTLAB_BIN_REL_DIR_ABS}")
 set(BOTLAB_DATADIR "${BOTLAB_DATA_REL_DIR_ABS}")
+# A work directory of this install's own: two installs to different prefixes may run at once
+# (the install tests do), and configure_file's temporary files must not collide.
+string(MD5 install_id "$ENV{DESTDIR}|${CMAKE_INSTALL_PREFIX}")
+string(RANDOM LENGTH 8 unique)
+set(BOTLAB_UNIT_WORK_DIR "${BOTLAB_UNIT_WORK_DIR}/${install_id}-${unique}")
 file(MAKE_DIRECTORY "${BOTLAB_UNIT_WORK_DIR}")
 set(generated)
 foreach(template ${BOTLAB_UNIT_TEMPLATES})
@@ -21,3 +26,4 @@ foreach(template ${BOTLAB_UNIT_TEMPLATES})
 endforeach()
 # DESTDIR (packaging) is prepended to where the files go, never to the paths inside them.
 file(INSTALL DESTINATION "$ENV{DESTDIR}${BOTLAB_UNIT_REL_DIR_ABS}" TYPE FILE FILES ${generated})
+file(REMOVE_RECURSE "${BOTLAB_UNIT_WORK_DIR}")

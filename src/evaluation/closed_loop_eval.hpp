@@ -70,6 +70,10 @@ struct RunSummary {
   int64_t reloc_returning_us = -1;   // first EXPLORATION_STATUS in RETURNING_HOME after the teleport
   int64_t reloc_completed_us = -1;   // first EXPLORATION_STATUS in COMPLETED after the teleport
   bool teleported() const { return teleported_us >= 0; }
+  /// Whether SLAM was relocalizing at `utime`: from the teleport until the drive home started.
+  bool relocalizing_at(int64_t utime) const {
+    return teleported() && utime >= teleported_us && (reloc_returning_us < 0 || utime < reloc_returning_us);
+  }
 
   bool completed() const { return completed_us >= 0; }
   bool failed() const { return failed_us >= 0; }

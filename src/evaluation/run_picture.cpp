@@ -29,10 +29,7 @@ void save_run_picture(const RunSummary& run, const RunEvaluation& evaluation, co
   viz::GridImage img(shown, scale);
   std::vector<StampedPose> slam;  // not while relocalizing (from the teleport to the drive home)
   for (const StampedPose& p : run.slam_path) {
-    if (run.teleported() && p.utime >= run.teleported_us && (run.reloc_returning_us < 0 || p.utime < run.reloc_returning_us)) {
-      continue;
-    }
-    slam.push_back(p);
+    if (!run.relocalizing_at(p.utime)) slam.push_back(p);
   }
   for (const auto& piece : pieces(slam)) img.draw_path(piece, viz::kOrange, 1);
   for (const auto& piece : pieces(run.true_path)) img.draw_path(piece, viz::kBlue, 2);

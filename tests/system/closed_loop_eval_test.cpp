@@ -202,3 +202,41 @@ TEST(RunSummary, MissingDataIsAnError) {
   EXPECT_EQ(rec.summary().decode_failures, 2);
   EXPECT_NEAR(rec.summary().last_true->pose.x, 0.5, 1e-6);
 }
+
+// The maze explorer's second part in a log: the teleport, the drive home after relocalization.
+TEST(RunSummary, RecordsTheTeleportAndTheRelocalizationWindow) {
+  RunRecorder rec;
+  const auto add = [&rec](int64_t t, const char* channel, std::vector<uint8_t> data) {
+    LogEvent ev;
+    ev.timestamp = t;
+    ev.channel = channel;
+    ev.data = std::move(data);
+    rec.add(ev);
+  };
+  add(100, channels::kTruePose, encode_message(pose(100, 0.0, 0.0)));
+  add(200, channels::kExplorationStatus,
+      encode_message(status(200, exploration_status_t::STATE_COMPLETED_EXPLORATION, exploration_status_t::STATUS_COMPLETE)));
+  add(300, channels::kTruePose, encode_message(pose(300, 0.01, 0.0)));
+  add(400, channels::kSimTeleport, encode_message(pose(400, 1.0, 1.0)));
+  add(410, channels::kSimTeleport, encode_message(pose(410, 2.0, 2.0)));  // re-sent: the first counts
+  add(500, channels::kTruePose, encode_message(pose(500, 1.0, 1.0)));
+  add(600, channels::kExplorationStatus,
+      encode_message(status(600, exploration_status_t::STATE_RETURNING_HOME, exploration_status_t::STATUS_IN_PROGRESS)));
+  add(700, channels::kExplorationStatus,
+      encode_message(status(700, exploration_status_t::STATE_COMPLETED_EXPLORATION, exploration_status_t::STATUS_COMPLETE)));
+  const RunSummary& s = rec.summary();
+  ASSERT_TRUE(s.teleported());
+  EXPECT_EQ(s.teleported_us, 400);
+  ASSERT_TRUE(s.teleport_target);
+  EXPECT_DOUBLE_EQ(s.teleport_target->x, 1.0);
+  ASSERT_TRUE(s.true_before_teleport);
+  EXPECT_EQ(s.true_before_teleport->utime, 300);
+  EXPECT_EQ(s.completed_us, 200);  // exploring's COMPLETED
+  EXPECT_EQ(s.reloc_returning_us, 600);
+  EXPECT_EQ(s.reloc_completed_us, 700);
+  EXPECT_FALSE(s.relocalizing_at(399));
+  EXPECT_TRUE(s.relocalizing_at(400));
+  EXPECT_TRUE(s.relocalizing_at(599));
+  EXPECT_FALSE(s.relocalizing_at(600));
+  EXPECT_FALSE(RunSummary{}.relocalizing_at(500));
+}

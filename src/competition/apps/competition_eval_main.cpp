@@ -83,9 +83,7 @@ int main(int argc, char** argv) {
   std::vector<StampedPose> judged_slam;
   std::optional<slam::PoseErrorReport> reloc_slam_err;
   for (const StampedPose& p : run.slam_path) {
-    const bool relocalizing = teleported && p.utime >= run.teleported_us &&
-                              (run.reloc_returning_us < 0 || p.utime < run.reloc_returning_us);
-    if (!relocalizing) judged_slam.push_back(p);
+    if (!run.relocalizing_at(p.utime)) judged_slam.push_back(p);
     if (teleported && run.reloc_returning_us >= 0 && p.utime >= run.reloc_returning_us && !reloc_slam_err) {
       reloc_slam_err = slam::pose_error(std::vector<StampedPose>{p}, run.true_path);
     }

@@ -2,8 +2,6 @@
 // each mode keeps, when the pose restarts, when SLAM relocalizes, and what is refused.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-
 #include "slam/slam_runner.hpp"
 #include "synthetic_world.hpp"
 
@@ -12,23 +10,23 @@ namespace {
 
 constexpr double kCell = 0.05;
 
-bool blank(const OccupancyGrid& map) {
-  return std::all_of(map.cells().begin(), map.cells().end(), [](int8_t c) { return c == 0; });
-}
+using testing::blank;
 
-// A runner in full SLAM that has mapped a few seconds of the synthetic room.
-SlamRunner mapped_runner(const testing::SyntheticLog& log, double seconds) {
+constexpr int64_t kMapped = 6'000'000;  // µs of the log mapped before each reset
+
+// A runner in full SLAM that has mapped the first kMapped of the synthetic room's log;
+// `odometry`: where the log's odometry stands afterwards.
+SlamRunner mapped_runner(const testing::SyntheticLog& log, size_t& odometry) {
   SlamRunner runner(testing::world_slam_params(kCell, 100), Mode::kFullSlam);
   runner.slam().set_initial_pose(log.truth.front().pose);
-  size_t oi = 0;
-  for (const LaserScan& scan : log.scans) {
-    if (scan.end_time() > log.scans.front().end_time() + static_cast<int64_t>(seconds * 1e6)) break;
-    while (oi < log.odometry.size() && log.odometry[oi].utime <= scan.end_time() + 20000) {
-      runner.slam().add_odometry(log.odometry[oi++]);
-    }
-    runner.slam().process_scan(scan);
-  }
+  const int64_t t0 = log.scans.front().end_time();
+  testing::feed(runner.slam(), log, t0, t0 + kMapped + 1, odometry);
   return runner;
+}
+
+SlamRunner mapped_runner(const testing::SyntheticLog& log) {
+  size_t odometry = 0;
+  return mapped_runner(log, odometry);
 }
 
 class SlamReset : public ::testing::Test {
@@ -46,7 +44,7 @@ TEST_F(SlamReset, LocalizationWithoutAnyMapIsRefused) {
 }
 
 TEST_F(SlamReset, LocalizationRelocalizesOnTheMapBuiltSoFar) {
-  SlamRunner runner = mapped_runner(log, 6.0);
+  SlamRunner runner = mapped_runner(log);
   const OccupancyGrid built = runner.slam().map();
   ASSERT_FALSE(blank(built));
   const auto r = runner.reset(Mode::kLocalizationOnly, false, nullptr, nullptr, true);
@@ -58,7 +56,7 @@ TEST_F(SlamReset, LocalizationRelocalizesOnTheMapBuiltSoFar) {
 }
 
 TEST_F(SlamReset, WithoutRelocalizeOnResetLocalizationStartsAtTheOrigin) {
-  SlamRunner runner = mapped_runner(log, 6.0);
+  SlamRunner runner = mapped_runner(log);
   const auto r = runner.reset(Mode::kLocalizationOnly, false, nullptr, nullptr, false);
   ASSERT_TRUE(r.accepted);
   EXPECT_FALSE(r.relocalizing);
@@ -66,7 +64,7 @@ TEST_F(SlamReset, WithoutRelocalizeOnResetLocalizationStartsAtTheOrigin) {
 }
 
 TEST_F(SlamReset, RetainingThePoseNeverRelocalizes) {
-  SlamRunner runner = mapped_runner(log, 6.0);
+  SlamRunner runner = mapped_runner(log);
   const OccupancyGrid built = runner.slam().map();
   const auto r = runner.reset(Mode::kLocalizationOnly, true, nullptr, nullptr, true);
   ASSERT_TRUE(r.accepted);
@@ -75,11 +73,11 @@ TEST_F(SlamReset, RetainingThePoseNeverRelocalizes) {
 }
 
 TEST_F(SlamReset, FullSlamKeepsTheMapOnlyWithThePose) {
-  SlamRunner kept = mapped_runner(log, 6.0);
+  SlamRunner kept = mapped_runner(log);
   const OccupancyGrid built = kept.slam().map();
   ASSERT_TRUE(kept.reset(Mode::kFullSlam, true, nullptr, nullptr, true).accepted);
   EXPECT_EQ(kept.slam().map().cells(), built.cells());
-  SlamRunner anew = mapped_runner(log, 6.0);
+  SlamRunner anew = mapped_runner(log);
   const auto r = anew.reset(Mode::kFullSlam, false, nullptr, nullptr, true);
   ASSERT_TRUE(r.accepted);
   EXPECT_FALSE(r.relocalizing) << "a new map from the origin: nothing to relocalize on";
@@ -87,7 +85,7 @@ TEST_F(SlamReset, FullSlamKeepsTheMapOnlyWithThePose) {
 }
 
 TEST_F(SlamReset, ANewMapReplacesTheBuiltOneAndAGivenMapServesWhenNoneWasBuilt) {
-  SlamRunner runner = mapped_runner(log, 6.0);
+  SlamRunner runner = mapped_runner(log);
   ASSERT_TRUE(runner.reset(Mode::kLocalizationOnly, false, &world, nullptr, true).accepted);
   EXPECT_EQ(runner.slam().map().cells(), world.cells());
   SlamRunner fresh(testing::world_slam_params(kCell, 100), Mode::kIdle);
@@ -98,21 +96,17 @@ TEST_F(SlamReset, ANewMapReplacesTheBuiltOneAndAGivenMapServesWhenNoneWasBuilt) 
 }
 
 TEST_F(SlamReset, AfterTheResetTheNextScansRelocalize) {
-  SlamRunner runner = mapped_runner(log, 6.0);
+  size_t odometry = 0;
+  SlamRunner runner = mapped_runner(log, odometry);
   ASSERT_TRUE(runner.reset(Mode::kLocalizationOnly, false, nullptr, nullptr, true).accepted);
-  size_t oi = 0;
-  bool relocalizing = false;
-  for (const LaserScan& scan : log.scans) {
-    if (scan.end_time() <= log.scans.front().end_time() + 6'000'000) continue;
-    while (oi < log.odometry.size() && log.odometry[oi].utime <= scan.end_time() + 20000) {
-      runner.slam().add_odometry(log.odometry[oi++]);
-    }
-    if (runner.slam().process_scan(scan)) {
-      relocalizing = runner.slam().relocalizing();
-      break;
-    }
+  // The next scan that gives a pose (of the next second, fewer than relocalization's 5 updates).
+  const int64_t from = log.scans.front().end_time() + kMapped + 1;
+  int poses = 0;
+  for (int64_t t = from; t < from + 1'000'000 && poses == 0; t += 50'000) {
+    poses = testing::feed(runner.slam(), log, t, t + 50'000, odometry);
   }
-  EXPECT_TRUE(relocalizing);
+  ASSERT_EQ(poses, 1);
+  EXPECT_TRUE(runner.slam().relocalizing());
   EXPECT_GE(runner.slam().particles().size(), 1000u) << "relocalization spreads its many particles";
 }
 

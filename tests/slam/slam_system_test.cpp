@@ -14,6 +14,8 @@
 namespace botlab::slam {
 namespace {
 
+using testing::blank;
+using testing::feed;
 using testing::make_log;
 using testing::make_world;
 using testing::SyntheticLog;
@@ -127,15 +129,6 @@ TEST(SlamSystem, RelocalizationFindsThePose) {
   EXPECT_LT(distance(end_truth, slam.pose().pose), 0.05);
 }
 
-// Feeds the scans of `log` that end in [from_us, to_us) with the odometry up to them.
-void feed(SlamSystem& slam, const SyntheticLog& log, int64_t from_us, int64_t to_us, size_t& oi) {
-  for (const LaserScan& scan : log.scans) {
-    if (scan.end_time() < from_us || scan.end_time() >= to_us) continue;
-    while (oi < log.odometry.size() && log.odometry[oi].utime <= scan.end_time() + 20000) slam.add_odometry(log.odometry[oi++]);
-    slam.process_scan(scan);
-  }
-}
-
 // The maze explorer's second part: SLAM switched (MBOT_SYSTEM_RESET) from full SLAM to
 // localization relocalizes on the map it has built, and leaves that map as it is.
 TEST(SlamSystem, ResetToLocalizationRelocalizesOnTheMapBuiltSoFar) {
@@ -192,9 +185,9 @@ TEST(SlamSystem, ResetToFullSlamWithoutThePoseStartsANewMap) {
   SlamSystem slam(world_params(), Mode::kFullSlam);
   size_t oi = 0;
   feed(slam, log, INT64_MIN, INT64_MAX, oi);
-  ASSERT_TRUE(std::any_of(slam.map().cells().begin(), slam.map().cells().end(), [](int8_t c) { return c != 0; }));
+  ASSERT_FALSE(blank(slam.map()));
   slam.reset(Mode::kFullSlam, false);
-  EXPECT_TRUE(std::all_of(slam.map().cells().begin(), slam.map().cells().end(), [](int8_t c) { return c == 0; }));
+  EXPECT_TRUE(blank(slam.map()));
 }
 
 TEST(SlamSystem, ReplayIsDeterministic) {

@@ -115,4 +115,20 @@ Pose2D truth_at(const SyntheticLog& log, int64_t t) {
   return log.truth.back().pose;
 }
 
+int feed(SlamSystem& slam, const SyntheticLog& log, int64_t from_us, int64_t to_us, size_t& odometry) {
+  int poses = 0;
+  for (const LaserScan& scan : log.scans) {
+    if (scan.end_time() < from_us || scan.end_time() >= to_us) continue;
+    while (odometry < log.odometry.size() && log.odometry[odometry].utime <= scan.end_time() + 20000) {
+      slam.add_odometry(log.odometry[odometry++]);
+    }
+    poses += slam.process_scan(scan) ? 1 : 0;
+  }
+  return poses;
+}
+
+bool blank(const OccupancyGrid& map) {
+  return std::all_of(map.cells().begin(), map.cells().end(), [](int8_t c) { return c == 0; });
+}
+
 }  // namespace botlab::slam::testing

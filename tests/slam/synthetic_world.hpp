@@ -9,6 +9,7 @@
 #include "common/pose2d.hpp"
 #include "slam/laser_scan.hpp"
 #include "slam/slam_params.hpp"
+#include "slam/slam_system.hpp"
 
 namespace botlab::slam::testing {
 
@@ -44,5 +45,13 @@ SyntheticLog make_log(const OccupancyGrid& world, const SyntheticOptions& option
 
 /// Truth at time t (linear interpolation of the 50 Hz truth).
 Pose2D truth_at(const SyntheticLog& log, int64_t t);
+
+/// Feeds `slam` the scans of `log` that end in [from_us, to_us), each after the odometry up to
+/// 20 ms past its end, as a live process receives them. `odometry`: the index of the next
+/// odometry message, kept between calls. Returns how many scans produced a pose.
+int feed(SlamSystem& slam, const SyntheticLog& log, int64_t from_us, int64_t to_us, size_t& odometry);
+
+/// No cell of the map is known.
+bool blank(const OccupancyGrid& map);
 
 }  // namespace botlab::slam::testing

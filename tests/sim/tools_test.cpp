@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "common/lcm_log.hpp"
 #include "common/map_file.hpp"
@@ -12,14 +11,7 @@
 
 using botlab::testing::ChildProcess;
 
-namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-}  // namespace
+using botlab::testing::read_text_file;
 
 TEST(SimTools, OfflineRunAndBadWorlds) {
   const std::string bin = BOTLAB_BIN_DIR;
@@ -43,13 +35,13 @@ TEST(SimTools, OfflineRunAndBadWorlds) {
   const std::string out = (dir / "bad.out").string();
   ChildProcess refused({bin + "/sim_offline", "--out", (dir / "x.lcm").string(), "--sim.world", bad}, out);
   EXPECT_EQ(refused.wait_exit(30.0), 1);
-  EXPECT_NE(slurp(out).find("bad.world:2: unknown statement 'wal'"), std::string::npos) << slurp(out);
+  EXPECT_NE(read_text_file(out).find("bad.world:2: unknown statement 'wal'"), std::string::npos) << read_text_file(out);
 
   const std::string bad_map = (dir / "bad.map").string();
   std::ofstream(bad_map) << "-1 -1 3 3 0.05\n0 0 0\n0 500 0\n0 0 0\n";
   const std::string out2 = (dir / "bad_map.out").string();
   ChildProcess refused_map({bin + "/sim_world_tool", "--world", bad_map, "--out", (dir / "y").string()}, out2);
   EXPECT_EQ(refused_map.wait_exit(30.0), 1);
-  EXPECT_NE(slurp(out2).find("bad.map"), std::string::npos) << slurp(out2);
+  EXPECT_NE(read_text_file(out2).find("bad.map"), std::string::npos) << read_text_file(out2);
   std::filesystem::remove_all(dir);
 }

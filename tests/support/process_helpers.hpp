@@ -3,7 +3,8 @@
 // of every area's tests. A ChildProcess is stopped by its pid (never by name) and always reaped.
 //   ChildProcess(argv, output_file)  stdout and stderr go to a file (default /dev/null);
 //   ChildProcess(program, args)      stdout and stderr are captured: out(), err(), wait_for().
-// run_command() runs a shell command line to completion and returns its status and output.
+// run_command() runs a shell command line to completion and returns its status and output;
+// read_text_file() reads what a program wrote (its output file, a log, a report).
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -12,7 +13,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -179,6 +183,14 @@ inline CommandResult run_command(const std::string& command) {
   const int st = pclose(pipe);
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   return r;
+}
+
+/// The whole text of a file ("" if it cannot be read).
+inline std::string read_text_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 /// The value of "key=<number>" in the last line of `text` that contains `marker`; -1 if absent.

@@ -14,7 +14,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -35,6 +34,7 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 using botlab::testing::ChildProcess;
+using botlab::testing::read_text_file;
 
 /// Waits for the script up to `timeout_s`; its exit code, or -2 on timeout (then it is stopped:
 /// the script stops its whole stack on SIGTERM).
@@ -61,17 +61,10 @@ std::vector<std::string> processes_mentioning(const std::string& needle) {
   return found;
 }
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 bool wait_for_file_content(const fs::path& p, const std::string& text, double timeout_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (std::chrono::steady_clock::now() < deadline) {
-    if (read_file(p).find(text) != std::string::npos) return true;
+    if (read_text_file(p).find(text) != std::string::npos) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   return false;
@@ -88,12 +81,12 @@ TEST(ExploreSystem, SmallMazeCompletesExploresAndReturnsHome) {
                        BOTLAB_BIN_DIR, "--timeout", "240"},
                       (dir / "script.out").string());
   const int code = finish(script, 300.0);
-  const std::string out = read_file(dir / "script.out");
+  const std::string out = read_text_file(dir / "script.out");
   std::cout << out;
-  EXPECT_EQ(code, 0) << out << "\nexploration log:\n" << read_file(dir / "exploration.log");
+  EXPECT_EQ(code, 0) << out << "\nexploration log:\n" << read_text_file(dir / "exploration.log");
   EXPECT_TRUE(processes_mentioning(dir.string()).empty()) << "orphans: " << processes_mentioning(dir.string()).front();
   ASSERT_TRUE(fs::exists(dir / "report.json")) << out;
-  const auto report = nlohmann::json::parse(read_file(dir / "report.json"));
+  const auto report = nlohmann::json::parse(read_text_file(dir / "report.json"));
   EXPECT_TRUE(report["completed"].get<bool>());
   EXPECT_GE(report["explored_share"].get<double>(), 0.95);
   ASSERT_FALSE(report["home_distance_m"].is_null());
@@ -112,11 +105,11 @@ TEST(ExploreSystem, InterruptStopsEveryProcess) {
                        "--lcm-url", "udpm://239.255.76.67:7781?ttl=0", "--bin", BOTLAB_BIN_DIR, "--timeout", "120"},
                       (dir / "script.out").string());
   // Running once SLAM reports it is up and the bridge has opened the pty.
-  ASSERT_TRUE(wait_for_file_content(dir / "bridge.log", "opened", 30.0)) << read_file(dir / "script.out");
-  ASSERT_TRUE(wait_for_file_content(dir / "slam.log", "full_slam", 30.0)) << read_file(dir / "slam.log");
+  ASSERT_TRUE(wait_for_file_content(dir / "bridge.log", "opened", 30.0)) << read_text_file(dir / "script.out");
+  ASSERT_TRUE(wait_for_file_content(dir / "slam.log", "full_slam", 30.0)) << read_text_file(dir / "slam.log");
   EXPECT_FALSE(processes_mentioning(dir.string()).empty());
   script.signal(SIGTERM);
-  EXPECT_EQ(finish(script, 30.0), 130) << read_file(dir / "script.out");
+  EXPECT_EQ(finish(script, 30.0), 130) << read_text_file(dir / "script.out");
   EXPECT_TRUE(processes_mentioning(dir.string()).empty()) << "orphans: " << processes_mentioning(dir.string()).front();
   if (!HasFailure()) fs::remove_all(dir);
 }

@@ -236,6 +236,7 @@ slam:
     max_laser_distance: 12
     min_laser_distance: 0.1
     clear_beyond_max: true
+    anchor_first_scan: true
   action:
     k1: 0.02
     k2: 0.005
@@ -264,14 +265,14 @@ slam:
   relocalization:
     num_particles: 10000
     converged_spread: 0.05
-    converged_heading_spread: 0.05
+    converged_heading_spread: 0.1
     sigma_scale: 4
     jitter_xy: 0.02
     jitter_theta: 0.02
     min_updates: 5
     likelihood_scale: 0.01
   scan_match:
-    odometry: false
+    odometry: true
     proposal: false
     window_xy: 0.3
     window_theta: 0.35
@@ -280,11 +281,9 @@ slam:
     min_score: 0.3
     refine_iterations: 10
     min_information_ratio: 0.02
-    k1: 0.02
-    k2: 0.02
-    min_sigma_trans: 0.005
-    min_sigma_rot: 0.005
-    sigma_xy: 0.01
+    jump_margin: 0.05
+    draw_sigma_xy: 0.002
+    draw_sigma_theta: 0.002
     proposal_sigma_xy: 0.01
     proposal_sigma_theta: 0.005
   lidar_offset_x: 0

@@ -3,12 +3,10 @@
 # keeps its default from config/botlab.yaml). The reasons, found in runs of that script (TRUE_POSE
 # against SLAM_POSE, collisions counted by mbot_sim):
 
-# SLAM: the default tempering (likelihood_scale 0.01, tuned offline on drive_maze) leaves full
-# SLAM about as good as odometry or worse (3.8 cm after the first metre); the untempered
-# likelihood (1) keeps it at 1-2 cm, which returning home within 5 cm of truth needs.
-slam:
-  sensor:
-    likelihood_scale: 1
+# SLAM: the defaults, as offline. (An untempered likelihood, 1, used to be set here; since full
+# SLAM draws its particles around a scan match and anchors the map on its first scan, the default
+# tempering of 0.01 measures better in closed loop too: speed run SLAM error 1.1-1.8 cm RMS
+# against 6-10 cm with 1, on the same logs.)
 
 # Planning (exploration's planner): a clearance of exactly the robot radius (0.1 m; the footprint
 # is 0.1025 m) leaves no room for localisation and control error: the robot touched posts.

@@ -51,10 +51,10 @@ CONFIG=""
 SIM_ARGS=""
 RELOCALIZE=1
 RELOC_SEED=""
-# The closed-loop settings of scripts/explore_sim.sh (reasons there): untempered SLAM likelihood,
-# 0.15 m planning clearance, 0.12 m carrot, 1.5 cm position tolerance; for the maze explorer also
+# The closed-loop settings of scripts/explore_sim.sh (reasons there): SLAM at its defaults, as
+# offline, 0.15 m planning clearance, 0.12 m carrot, 1.5 cm position tolerance; for the maze explorer also
 # a 2 deg final heading tolerance (home within 5 deg of the truth needs margin for the SLAM heading).
-SLAM_ARGS="--sensor.likelihood_scale 1"
+SLAM_ARGS=""
 EXPLORATION_ARGS="--planning.min_distance_to_obstacle 0.15"
 MOTION_ARGS=""
 while [ $# -gt 0 ]; do

@@ -33,15 +33,7 @@ Pose2D apply_motion(const Pose2D& pose, const MotionDelta& d) {
           wrap_angle(pose.theta + d.rot1 + d.rot2)};
 }
 
-ActionModel::ActionModel(const ActionModelParams& params) : params_(params), sigma_xy_(params.sigma_xy) {}
-
-void ActionModel::set_delta(const MotionDelta& d, const ActionModelParams& noise) {
-  delta_ = d;
-  sigma_rot1_ = std::max(noise.min_sigma_rot, noise.k1 * std::abs(d.rot1));
-  sigma_trans_ = std::max(noise.min_sigma_trans, noise.k2 * std::abs(d.trans));
-  sigma_rot2_ = std::max(noise.min_sigma_rot, noise.k1 * std::abs(d.rot2));
-  sigma_xy_ = noise.sigma_xy;
-}
+ActionModel::ActionModel(const ActionModelParams& params) : params_(params) {}
 
 void ActionModel::reset() {
   initialised_ = false;
@@ -67,7 +59,6 @@ bool ActionModel::update_odometry(const Pose2D& odometry) {
   sigma_rot1_ = std::max(params_.min_sigma_rot, params_.k1 * std::abs(d.rot1));
   sigma_trans_ = std::max(params_.min_sigma_trans, params_.k2 * std::abs(d.trans));
   sigma_rot2_ = std::max(params_.min_sigma_rot, params_.k1 * std::abs(d.rot2));
-  sigma_xy_ = params_.sigma_xy;
   last_ = odometry;
   return true;
 }

@@ -37,9 +37,6 @@ class ActionModel {
   void reset();
 
   const MotionDelta& delta() const { return delta_; }
-  /// Replaces the last accepted delta (a scan-matched increment) and its noise: k1, k2, the
-  /// floors and sigma_xy come from `noise`. The reference odometry pose is not changed.
-  void set_delta(const MotionDelta& d, const ActionModelParams& noise);
   /// Samples a new pose for one particle from eqs. 27-29.
   template <class Rng>
   Pose2D sample(const Pose2D& pose, Rng& rng) const {
@@ -48,9 +45,9 @@ class ActionModel {
     noisy.trans = delta_.trans + sigma_trans_ * normal_(rng);
     noisy.rot2 = delta_.rot2 + sigma_rot2_ * normal_(rng);
     Pose2D out = apply_motion(pose, noisy);
-    if (sigma_xy_ > 0.0) {
-      out.x += sigma_xy_ * normal_(rng);
-      out.y += sigma_xy_ * normal_(rng);
+    if (params_.sigma_xy > 0.0) {
+      out.x += params_.sigma_xy * normal_(rng);
+      out.y += params_.sigma_xy * normal_(rng);
     }
     return out;
   }
@@ -66,7 +63,6 @@ class ActionModel {
   Pose2D last_;
   MotionDelta delta_;
   double sigma_rot1_ = 0.0, sigma_trans_ = 0.0, sigma_rot2_ = 0.0;
-  double sigma_xy_ = 0.0;
   mutable std::normal_distribution<double> normal_{0.0, 1.0};
 };
 

@@ -96,6 +96,15 @@ void ParticleFilter::predict(const ActionModel& action) {
   }
 }
 
+void ParticleFilter::draw_around(const Pose2D& pose, double sigma_xy, double sigma_theta) {
+  for (Particle& p : particles_) {
+    p.parent = p.pose;
+    p.pose = pose;
+  }
+  jitter(sigma_xy, sigma_theta);
+  uniform_weights();
+}
+
 void ParticleFilter::jitter(double sigma_xy, double sigma_theta) {
   std::normal_distribution<double> normal(0.0, 1.0);
   for (Particle& p : particles_) {

@@ -56,6 +56,9 @@ class ParticleFilter {
   }
   /// Adds zero-mean Gaussian noise to every particle (roughening for global localization).
   void jitter(double sigma_xy, double sigma_theta);
+  /// Proposal from a scan match: every particle is redrawn from N(pose, diag(sigma_xy^2,
+  /// sigma_xy^2, sigma_theta^2)), its current pose becoming its parent; weights become uniform.
+  void draw_around(const Pose2D& pose, double sigma_xy, double sigma_theta);
   /// New weights from the sensor model's prepared scan, normalised (log-sum-exp). With
   /// `accumulate` the old weights are kept as a prior (used when resampling was skipped).
   void weight(const SensorModel& sensor, double sigma_scale = 1.0, bool accumulate = false);

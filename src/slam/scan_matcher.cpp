@@ -8,6 +8,8 @@ namespace botlab::slam {
 
 namespace {
 
+constexpr double kJumpAngle = 0.035;  // rad (2 deg): a farther heading change is a jump
+
 /// Solves the 3x3 system A x = b (Cramer's rule); false if A is singular.
 bool solve3(const double a[9], const double b[3], double x[3]) {
   const double det = a[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (a[3] * a[8] - a[5] * a[6]) +
@@ -294,23 +296,52 @@ ScanMatchResult ScanMatcher::match(const std::vector<Point2>& points, const Pose
       if (kids[k].score > best) stack.push_back({kids[k], h});
     }
   }
-  if (!found) {
+  // The prior: poses within the likelihood's width (sigma, 2 deg) of the prediction are its basin.
+  // The best of the basin (the prediction, its refinement, the search's result if it lies there)
+  // stands unless the search's result lies outside and beats it by jump_margin. A refinement that
+  // wandered out of the basin is not taken: in a corridor it slides towards the mapped part.
+  const auto in_basin = [&](const Pose2D& p) {
+    return std::hypot(p.x - initial.x, p.y - initial.y) <= config_.sigma &&
+           std::abs(angle_diff(p.theta, initial.theta)) <= kJumpAngle;
+  };
+  Pose2D pose = initial;
+  double best_score = out.initial_score;
+  ScanMatchResult tmp;
+  {
+    Pose2D local = initial;
+    ScanMatchResult local_info;
+    refine(points, local, local_info);
+    const double local_score = score(points, local);
+    tmp = local_info;  // the information at the prediction's refinement, also when not taken
+    if (in_basin(local) && local_score > best_score) {
+      pose = local;
+      best_score = local_score;
+    }
+  }
+  if (found) {
+    Pose2D searched{initial.x + best_c.dx * res_, initial.y + best_c.dy * res_,
+                    wrap_angle(initial.theta + (best_c.angle - na) * step)};
+    const double coarse_score = score(points, searched);
+    ScanMatchResult searched_info;
+    Pose2D refined = searched;
+    refine(points, refined, searched_info);
+    double searched_score = score(points, refined);
+    if (searched_score < coarse_score) {
+      refined = searched;
+      searched_score = coarse_score;
+    }
+    const double needed = best_score + (in_basin(refined) ? 0.0 : config_.jump_margin);
+    if (searched_score > needed) {
+      pose = refined;
+      best_score = searched_score;
+      tmp = searched_info;
+    }
+  }
+  if (best_score < config_.min_score) {
     out.score = out.initial_score;
     return out;
   }
-  Pose2D pose{initial.x + best_c.dx * res_, initial.y + best_c.dy * res_,
-              wrap_angle(initial.theta + (best_c.angle - na) * step)};
-  const double coarse_score = score(points, pose);
-  Pose2D refined = pose;
-  ScanMatchResult tmp;
-  refine(points, refined, tmp);
-  const double refined_score = score(points, refined);
-  if (refined_score >= coarse_score) {
-    pose = refined;
-    out.score = refined_score;
-  } else {
-    out.score = coarse_score;
-  }
+  out.score = best_score;
   std::copy(tmp.information, tmp.information + 9, out.information);
   out.pose = pose;
   out.found = true;

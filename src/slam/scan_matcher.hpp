@@ -15,6 +15,11 @@
 //      best discretised pose of the whole window (exhaustive, not greedy);
 //   3. local refinement: Gauss-Newton (Levenberg-Marquardt damped) on sum (1 - B(T p_i))^2 with B
 //      the bilinear interpolation of L, kept only if it raises the score.
+//   4. the prior: poses within sigma and 2 deg of the initial pose are its basin. The best of the
+//      basin (the initial pose, its own refinement, the search's result if it lies there) stands
+//      unless the search's result lies outside and scores `jump_margin` higher (a jump). A corridor, or a map still growing
+//      ahead of the robot, has many poses that score almost alike along the axis, and the best of
+//      them by a hair is far from the truth; a jump needs evidence (a collision, a wheel slip).
 // The score is the mean of L over the points (0..1). The information matrix J^T J of the
 // refinement at the solution tells how well the match is constrained: in a featureless corridor
 // the direction along the axis carries almost no information, the ratio of the smallest to the
@@ -38,6 +43,7 @@ struct ScanMatcherConfig {
   double min_score = 0.3;       // a match below this mean likelihood is not good
   int refine_iterations = 10;   // Gauss-Newton steps (0 = no refinement)
   double min_information_ratio = 0.02;  // smallest/largest eigenvalue of the xy information: below = degenerate
+  double jump_margin = 0.05;    // the search's best replaces the local optimum only when it scores this much higher
 };
 
 struct ScanMatchResult {

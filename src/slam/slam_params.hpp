@@ -20,6 +20,11 @@ struct MappingParams {
   double max_laser_distance = 12.0;  // m; longer rays clear free space up to here, no hit
   double min_laser_distance = 0.1;   // m; shorter rays are ignored
   bool clear_beyond_max = true;      // trace free space along rays longer than max_laser_distance
+  // Full SLAM on a new map: the first scan is taken at the start pose, which is known, so it is
+  // integrated until its hits are obstacles for the sensor model (sensor.occupied_threshold). Without
+  // it the map has no obstacle for the first ~7 scans, the filter follows odometry meanwhile, and
+  // whatever heading error odometry makes then rotates the whole map for good.
+  bool anchor_first_scan = true;
 
   template <class V>
   void visit(V& v) {
@@ -33,6 +38,7 @@ struct MappingParams {
     v("max_laser_distance", max_laser_distance, "rays are used up to this range (m)");
     v("min_laser_distance", min_laser_distance, "rays shorter than this are ignored (m)");
     v("clear_beyond_max", clear_beyond_max, "trace free space along rays beyond max_laser_distance");
+    v("anchor_first_scan", anchor_first_scan, "full SLAM: a new map's first scan (at the known start pose) makes obstacles at once");
   }
 };
 
@@ -108,7 +114,11 @@ struct ParticleFilterParams {
 struct RelocalizationParams {
   int num_particles = 10000;
   double converged_spread = 0.05;       // m, weighted position std dev counted as converged
-  double converged_heading_spread = 0.05;  // rad
+  // rad. The tempered likelihood (likelihood_scale) and the 0.02 rad roughening per update hold the
+  // heading spread near 0.05 rad even at the right pose: with 0.05 here relocalization could run
+  // for minutes without being declared (measured on a closed-loop log); localization sharpens the
+  // heading after the switch.
+  double converged_heading_spread = 0.1;
   double sigma_scale = 4.0;   // sensor sigma multiplier while global (annealed to 1)
   double jitter_xy = 0.02;    // m, roughening noise after each resampling
   double jitter_theta = 0.02;  // rad
@@ -128,14 +138,18 @@ struct RelocalizationParams {
   }
 };
 
-/// Correlative scan matching in full SLAM (ScanMatcher). Off by default; the CARMEN profile turns
-/// it on. `odometry`: the scan is matched against the map from the odometry-predicted pose and a
-/// good match replaces the odometry increment of the action model, with the noise below instead of
-/// the action section's. A degenerate match (corridor) keeps odometry along its weak direction.
-/// `proposal`: in addition, each particle's predicted pose is refined by Gauss-Newton on the same
-/// likelihood grid, then jittered by proposal_sigma_xy / proposal_sigma_theta (improved proposal).
+/// Correlative scan matching in full SLAM (ScanMatcher), on by default; measured on the simulator's
+/// logs (the speed run, the maze explorer and logs/drive_maze*: 2-4x smaller pose error than the
+/// filter on odometry alone) and off in the CARMEN profile (the Intel log's relation error grows
+/// from 0.04 to 0.3 m with it). `odometry`: the scan is matched against the map from the
+/// odometry-predicted pose; a good match is the proposal: every particle is redrawn around the
+/// matched pose with draw_sigma_xy / draw_sigma_theta, then weighted by the sensor model as usual.
+/// No match (too little of the scan fits) falls back to the odometry action model. A degenerate
+/// match (corridor) keeps odometry along its weak direction. `proposal`: in addition, each
+/// particle's pose is refined by Gauss-Newton on the same likelihood grid, then jittered by
+/// proposal_sigma_xy / proposal_sigma_theta (per-particle improved proposal; off, it measured worse).
 struct ScanMatchParams {
-  bool odometry = false;
+  bool odometry = true;
   bool proposal = false;
   double window_xy = 0.3;         // m
   double window_theta = 0.35;     // rad
@@ -144,17 +158,15 @@ struct ScanMatchParams {
   double min_score = 0.3;
   int refine_iterations = 10;
   double min_information_ratio = 0.02;
-  double k1 = 0.02;               // action noise for a matched increment
-  double k2 = 0.02;
-  double min_sigma_trans = 0.005;
-  double min_sigma_rot = 0.005;
-  double sigma_xy = 0.01;
+  double jump_margin = 0.05;
+  double draw_sigma_xy = 0.002;     // m
+  double draw_sigma_theta = 0.002;  // rad
   double proposal_sigma_xy = 0.01;
   double proposal_sigma_theta = 0.005;
 
   template <class V>
   void visit(V& v) {
-    v("odometry", odometry, "full SLAM: scan-matched odometry for the action model");
+    v("odometry", odometry, "full SLAM: draw the particles around the scan match of the odometry-predicted pose");
     v("proposal", proposal, "full SLAM: also refine each particle's predicted pose on the map (improved proposal)");
     v("window_xy", window_xy, "search half-width in x and y around the predicted pose (m)");
     v("window_theta", window_theta, "search half-width in heading (rad)");
@@ -163,11 +175,9 @@ struct ScanMatchParams {
     v("min_score", min_score, "least mean likelihood (0..1) of a usable match");
     v("refine_iterations", refine_iterations, "Gauss-Newton steps of the local refinement (0 = none)");
     v("min_information_ratio", min_information_ratio, "smallest/largest position information below which a match is degenerate");
-    v("k1", k1, "rotational action noise for a scan-matched increment");
-    v("k2", k2, "translational action noise for a scan-matched increment");
-    v("min_sigma_trans", min_sigma_trans, "floor on the translation std dev of a scan-matched increment (m)");
-    v("min_sigma_rot", min_sigma_rot, "floor on the rotation std devs of a scan-matched increment (rad)");
-    v("sigma_xy", sigma_xy, "isotropic position noise of a scan-matched increment (m)");
+    v("jump_margin", jump_margin, "score (0..1) by which the window's best must beat the refined prediction to be taken");
+    v("draw_sigma_xy", draw_sigma_xy, "position std dev of the particles drawn around a match (m)");
+    v("draw_sigma_theta", draw_sigma_theta, "heading std dev of the particles drawn around a match (rad)");
     v("proposal_sigma_xy", proposal_sigma_xy, "position jitter after the per-particle refinement (m)");
     v("proposal_sigma_theta", proposal_sigma_theta, "heading jitter after the per-particle refinement (rad)");
   }

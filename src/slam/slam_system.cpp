@@ -87,8 +87,9 @@ void validate(const SlamParams& p) {
     fail("scan_match: sigma > 0, levels in 0..8, refine_iterations in 0..1000");
   if (!(sm.min_score >= 0.0 && sm.min_score <= 1.0) || !(sm.min_information_ratio >= 0.0 && sm.min_information_ratio <= 1.0))
     fail("scan_match: min_score and min_information_ratio must be in 0..1");
-  if (!(sm.k1 >= 0.0) || !(sm.k2 >= 0.0) || !(sm.min_sigma_trans >= 0.0) || !(sm.min_sigma_rot >= 0.0) ||
-      !(sm.sigma_xy >= 0.0) || !(sm.proposal_sigma_xy >= 0.0) || !(sm.proposal_sigma_theta >= 0.0))
+  if (!(sm.jump_margin >= 0.0 && sm.jump_margin <= 1.0)) fail("scan_match: jump_margin must be in 0..1");
+  if (!(sm.draw_sigma_xy >= 0.0) || !(sm.draw_sigma_theta >= 0.0) || !(sm.proposal_sigma_xy >= 0.0) ||
+      !(sm.proposal_sigma_theta >= 0.0))
     fail("scan_match: noise parameters must be >= 0");
 }
 
@@ -101,7 +102,8 @@ SlamSystem::SlamSystem(const SlamParams& params, Mode mode)
       filter_(params.filter),
       matcher_(ScanMatcherConfig{params.scan_match.window_xy, params.scan_match.window_theta, 0.0,
                                  params.scan_match.levels, params.scan_match.sigma, params.scan_match.min_score,
-                                 params.scan_match.refine_iterations, params.scan_match.min_information_ratio}),
+                                 params.scan_match.refine_iterations, params.scan_match.min_information_ratio,
+                                 params.scan_match.jump_margin}),
       odometry_gate_(params.max_clock_jump, params.clock_jump_confirmations),
       external_gate_(params.max_clock_jump, params.clock_jump_confirmations),
       scan_gate_(params.max_clock_jump, params.clock_jump_confirmations) {
@@ -133,6 +135,7 @@ void SlamSystem::reset(Mode mode, bool retain_pose) {
   } else {
     map_fixed_ = false;
     map_ = Mapper::make_grid(params_.mapping);
+    map_new_ = true;
     sensor_.set_map(map_);
   }
 }
@@ -141,6 +144,7 @@ void SlamSystem::set_map(const OccupancyGrid& map) {
   if (map.empty()) throw std::invalid_argument("set_map: empty map");
   map_ = map;
   map_fixed_ = true;
+  map_new_ = false;
   sensor_.set_map(map_);
 }
 
@@ -223,7 +227,12 @@ void SlamSystem::start_filter(const Pose2D& pose) {
 void SlamSystem::map_scan(const LaserScan& scan, const StampedPose& prev, const StampedPose& cur) {
   if (map_fixed_ && mode_ != Mode::kFullSlam) return;
   if (mode_ == Mode::kLocalizationOnly) return;
-  mapper_.update(map_, scan, prev, cur);
+  int repeats = 1;
+  if (map_new_ && mode_ == Mode::kFullSlam && params_.mapping.anchor_first_scan) {
+    repeats = std::max(1, params_.sensor.occupied_threshold / std::max(1, params_.mapping.hit_odds) + 1);
+  }
+  map_new_ = false;
+  for (int i = 0; i < repeats; ++i) mapper_.update(map_, scan, prev, cur);  // the same cells each time
   if (mode_ == Mode::kFullSlam) sensor_.update_map(map_, mapper_.changed());
 }
 
@@ -351,7 +360,11 @@ void SlamSystem::run_filter(const LaserScan& scan, const StampedPose& odom_prev,
     sensor_.prepare_scan(scan, odom_prev, odom_cur);
     match_odometry(odom_ref, odom_cur.pose);
   }
-  filter_.predict(action_);
+  if (matching && params_.scan_match.odometry && last_match_.found) {
+    filter_.draw_around(matched_, params_.scan_match.draw_sigma_xy, params_.scan_match.draw_sigma_theta);
+  } else {
+    filter_.predict(action_);
+  }
   if (matching && params_.scan_match.proposal && last_match_.found) refine_particles();
   if (mode_ == Mode::kActionOnly) {
     filter_.uniform_weights();
@@ -403,15 +416,7 @@ void SlamSystem::match_odometry(const Pose2D& odom_ref, const Pose2D& odom_cur) 
   } else {
     ++counters_.scan_matched;
   }
-  if (!params_.scan_match.odometry) return;
-  const auto& sm = params_.scan_match;
-  ActionModelParams noise = params_.action;
-  noise.k1 = sm.k1;
-  noise.k2 = sm.k2;
-  noise.min_sigma_trans = sm.min_sigma_trans;
-  noise.min_sigma_rot = sm.min_sigma_rot;
-  noise.sigma_xy = sm.sigma_xy;
-  action_.set_delta(decompose_motion(filter_pose_.pose, matched), noise);
+  matched_ = matched;
 }
 
 void SlamSystem::refine_particles() {

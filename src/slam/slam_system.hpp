@@ -130,6 +130,7 @@ class SlamSystem {
   const ScanMatchResult& last_match() const { return last_match_; }
 
  private:
+  /// Matches the prepared scan from the odometry-predicted pose; sets last_match_ and matched_.
   void match_odometry(const Pose2D& odom_ref, const Pose2D& odom_cur);
   void refine_particles();
   void start_filter(const Pose2D& pose);
@@ -141,6 +142,8 @@ class SlamSystem {
   Mode mode_;
   OccupancyGrid map_;
   bool map_fixed_ = false;
+  bool map_new_ = true;  // no scan integrated since the map was made empty
+  Pose2D matched_;       // the last good scan match (degenerate: odometry along its weak axis)
   Mapper mapper_;
   ActionModel action_;
   SensorModel sensor_;

@@ -11,8 +11,9 @@ foreach(program mbot_slam exploration motion_planning_server mbot_motion_control
   botlab_unit_test_needs(${program})
 endforeach()
 
-# scripts/explore_sim.sh's closed-loop settings (config/closed_loop.yaml) reach each program.
-foreach(pair "mbot_slam|likelihood_scale: 1\n *localization_likelihood_scale"
+# scripts/explore_sim.sh's closed-loop settings (config/closed_loop.yaml) reach each program; SLAM
+# keeps the offline defaults there (one set of values).
+foreach(pair "mbot_slam|likelihood_scale: 0.01\n *localization_likelihood_scale"
              "exploration|min_distance_to_obstacle: 0.15\n"
              "mbot_motion_controller|lookahead: 0.12\n[^@]*position_tolerance: 0.015\n")
   string(REPLACE "|" ";" pair "${pair}")

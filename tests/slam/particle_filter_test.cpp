@@ -71,5 +71,31 @@ TEST(ParticleFilter, EstimateAndSpread) {
   EXPECT_NEAR(s.heading, 0.05, 0.015);
 }
 
+
+TEST(ParticleFilter, DrawAroundRedrawsEveryParticleFromTheMatch) {
+  ParticleFilterParams p;
+  p.num_particles = 4000;
+  ParticleFilter f(p);
+  const Pose2D before{1.0, 2.0, 0.5}, match{1.3, 1.8, 0.6};
+  f.initialize_at(before, p.num_particles);
+  f.draw_around(match, 0.01, 0.02);
+  double sx = 0, sy = 0, st = 0, sxx = 0, stt = 0;
+  for (const Particle& q : f.particles()) {
+    EXPECT_EQ(q.parent.x, before.x);  // the pose it came from
+    EXPECT_DOUBLE_EQ(q.weight, 1.0 / p.num_particles);
+    sx += q.pose.x;
+    sy += q.pose.y;
+    st += q.pose.theta;
+    sxx += (q.pose.x - match.x) * (q.pose.x - match.x);
+    stt += (q.pose.theta - match.theta) * (q.pose.theta - match.theta);
+  }
+  const double n = p.num_particles;
+  EXPECT_NEAR(sx / n, match.x, 0.001);
+  EXPECT_NEAR(sy / n, match.y, 0.001);
+  EXPECT_NEAR(st / n, match.theta, 0.002);
+  EXPECT_NEAR(std::sqrt(sxx / n), 0.01, 0.001);
+  EXPECT_NEAR(std::sqrt(stt / n), 0.02, 0.002);
+}
+
 }  // namespace
 }  // namespace botlab::slam

@@ -138,5 +138,69 @@ TEST(ScanMatcher, NoMapOrNoPointsIsNotFound) {
   EXPECT_EQ(r.score, 0.0);
 }
 
+
+/// A map holding the scan's end points twice: seen from `a` with every `drop_every`-th point
+/// missing, and complete from `b`. Both places fit the scan; `b` fits it a little better.
+struct TwoPlaces {
+  OccupancyGrid map{200, 200, 0.025, -2.5, -2.5, -100};
+  ObstacleDistanceField field;
+  TwoPlaces(const std::vector<Point2>& pts, const Pose2D& a, const Pose2D& b, int drop_every) {
+    for (size_t i = 0; i < pts.size(); ++i) {
+      for (int place = 0; place < 2; ++place) {
+        if (place == 0 && drop_every > 0 && i % static_cast<size_t>(drop_every) == 0) continue;
+        const Pose2D e = compose(place == 0 ? a : b, {pts[i].x, pts[i].y, 0.0});
+        const Cell c = map.world_to_cell(e.x, e.y);
+        if (map.in_bounds(c)) map(c.x, c.y) = 100;
+      }
+    }
+    field.compute(map, 20, 10);
+  }
+  ScanMatchResult match(const std::vector<Point2>& pts, const Pose2D& initial, double jump_margin) const {
+    ScanMatcherConfig config;
+    config.jump_margin = jump_margin;
+    ScanMatcher m(config);
+    m.set_field(&field, map.origin_x(), map.origin_y(), map.meters_per_cell());
+    return m.match(pts, initial);
+  }
+};
+
+std::vector<Point2> ring_of_points(int n) {
+  // An irregular closed outline (a room with corners), so that one pose fits it best.
+  std::vector<Point2> pts;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / n;
+    const double r = 1.0 + 0.3 * std::cos(3.0 * a) + 0.15 * std::sin(5.0 * a);
+    pts.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  return pts;
+}
+
+TEST(ScanMatcherPrior, KeepsThePredictionWhenTheWindowOnlyOffersASlightlyBetterFit) {
+  // A corridor or a map still growing ahead of the robot offers such near-ties: the best of the
+  // window by a hair is far from the truth.
+  const auto pts = ring_of_points(100);  // ~6 cm apart: a missing cell costs its point ~half its score
+  const Pose2D a{0.0, 0.0, 0.0}, b{0.2, 0.0, 0.0};
+  const TwoPlaces map(pts, a, b, 25);  // a misses 4 % of its cells
+  const ScanMatchResult kept = map.match(pts, a, 0.05);
+  ASSERT_TRUE(kept.found);
+  EXPECT_LT(distance(kept.pose, a), 0.01);
+  // Without the prior the window's best wins.
+  const ScanMatchResult jumped = map.match(pts, a, 0.0);
+  ASSERT_TRUE(jumped.found);
+  EXPECT_LT(distance(jumped.pose, b), 0.01);
+  EXPECT_GT(jumped.score, kept.score);
+}
+
+TEST(ScanMatcherPrior, JumpsWhenTheWindowsBestIsClearlyBetter) {
+  // A wheel slip or a collision: odometry is off by 20 cm and the scan fits there much worse.
+  const auto pts = ring_of_points(100);
+  const Pose2D a{0.0, 0.0, 0.0}, b{0.2, 0.0, 0.0};
+  const TwoPlaces map(pts, a, b, 3);  // a misses a third of its cells
+  const ScanMatchResult r = map.match(pts, a, 0.05);
+  ASSERT_TRUE(r.found);
+  EXPECT_LT(distance(r.pose, b), 0.01);
+  EXPECT_GT(r.score, r.initial_score + 0.05);
+}
+
 }  // namespace
 }  // namespace botlab::slam

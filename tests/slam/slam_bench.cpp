@@ -7,6 +7,7 @@
 #include <mbot_lcm_msgs/lidar_t.hpp>
 #include <mbot_lcm_msgs/pose2D_t.hpp>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "common/channels.hpp"
@@ -86,7 +87,9 @@ void BM_ReplayDriveMaze(benchmark::State& state) {
   const double log_seconds = (events.back().timestamp - events.front().timestamp) * 1e-6;
   SlamParams p;
   p.filter.num_particles = static_cast<int>(state.range(0));
+  p.scan_match.odometry = state.range(1) != 0;  // the scan-matched proposal (default on)
   double wall = 0.0;
+  int64_t updates = 0;
   for (auto _ : state) {
     Stopwatch watch;
     SlamSystem slam(p, Mode::kFullSlam);
@@ -99,10 +102,20 @@ void BM_ReplayDriveMaze(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(slam.pose());
     wall += watch.elapsed_seconds();
+    updates += slam.counters().updates;
   }
   state.counters["x_real_time"] = log_seconds * static_cast<double>(state.iterations()) / wall;
+  state.counters["ms_per_scan"] = 1e3 * wall / static_cast<double>(std::max<int64_t>(1, updates));
 }
-BENCHMARK(BM_ReplayDriveMaze)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
+// Args: particles, scan matching (1 = the default proposal, 0 = odometry only): the difference of
+// ms_per_scan is the matcher's cost per scan.
+BENCHMARK(BM_ReplayDriveMaze)
+    ->ArgNames({"particles", "match"})
+    ->Args({500, 1})
+    ->Args({1000, 1})
+    ->Args({1000, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
 }  // namespace botlab::slam

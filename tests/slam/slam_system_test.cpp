@@ -89,6 +89,17 @@ TEST(SlamSystem, LocalizationOnTheKnownMapTracks) {
   EXPECT_LT(e.rms_theta, 1.0 * M_PI / 180);
 }
 
+/// Relocalizes `slam` globally on `map` over `log`: it converges within 5 cm and 3 deg of the truth.
+void expect_relocalizes(SlamSystem& slam, const OccupancyGrid& map, const SyntheticLog& log) {
+  slam.set_map(map);
+  slam.request_relocalization();
+  run(slam, log);
+  ASSERT_TRUE(slam.relocalization().converged);
+  const Pose2D truth = truth_at(log, slam.relocalization().utime);
+  EXPECT_LT(distance(truth, slam.relocalization().pose), 0.05);
+  EXPECT_LT(std::abs(angle_diff(truth.theta, slam.relocalization().pose.theta)), 3 * M_PI / 180);
+}
+
 TEST(SlamSystem, OdometryAloneDrifts) {  // the data is hard enough that the filter must work
   const OccupancyGrid world = make_world(kCell);
   const SyntheticLog log = make_log(world, SyntheticOptions{});
@@ -116,15 +127,8 @@ TEST(SlamSystem, RelocalizationFindsThePose) {
   SyntheticOptions o;
   o.duration = 10.0;
   const SyntheticLog log = make_log(world, o);
-  SlamParams p = world_params();
-  SlamSystem slam(p, Mode::kLocalizationOnly);
-  slam.set_map(world);
-  slam.request_relocalization();
-  run(slam, log);
-  ASSERT_TRUE(slam.relocalization().converged);
-  const Pose2D truth = truth_at(log, slam.relocalization().utime);
-  EXPECT_LT(distance(truth, slam.relocalization().pose), 0.05);
-  EXPECT_LT(std::abs(angle_diff(truth.theta, slam.relocalization().pose.theta)), 3 * M_PI / 180);
+  SlamSystem slam(world_params(), Mode::kLocalizationOnly);
+  ASSERT_NO_FATAL_FAILURE(expect_relocalizes(slam, world, log));
   const Pose2D end_truth = truth_at(log, slam.pose().utime);
   EXPECT_LT(distance(end_truth, slam.pose().pose), 0.05);
 }
@@ -259,6 +263,69 @@ TEST(SlamParams, AbsurdValuesAreClearErrors) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("hit_odds"), std::string::npos);
   }
+}
+
+
+int obstacle_cells(const OccupancyGrid& map, int threshold) {
+  return static_cast<int>(std::count_if(map.cells().begin(), map.cells().end(), [&](int8_t v) { return v > threshold; }));
+}
+
+TEST(SlamSystem, FullSlamAnchorsTheNewMapOnItsFirstScan) {
+  // The start pose is known: its scan's walls are obstacles for the sensor model at once, so the
+  // filter and the scan matcher have a map from the first update on (instead of following
+  // odometry for ~7 scans, whose heading error would rotate the whole map).
+  const OccupancyGrid world = make_world(kCell);
+  SyntheticOptions o;
+  o.duration = 1.0;
+  o.still_time = 0.0;
+  const SyntheticLog log = make_log(world, o);
+  for (const bool anchor : {true, false}) {
+    SlamParams p = world_params();
+    p.mapping.anchor_first_scan = anchor;
+    SlamSystem slam(p, Mode::kFullSlam);
+    size_t oi = 0;
+    feed(slam, log, INT64_MIN, log.scans.front().end_time() + 1, oi);
+    ASSERT_EQ(slam.counters().updates, 1);
+    const int obstacles = obstacle_cells(slam.map(), p.sensor.occupied_threshold);
+    if (anchor) {
+      EXPECT_GT(obstacles, 200) << "the first scan's hits are obstacles";
+    } else {
+      EXPECT_EQ(obstacles, 0) << "one hit is not an obstacle";
+    }
+  }
+}
+
+TEST(SlamSystem, ScanMatchedProposalBeatsOdometryOnTheFilterAlone) {
+  // The synthetic odometry errs 3 % in scale and 0.03 rad/m in heading: drawing the particles
+  // around the scan match tracks the truth closer than moving them by odometry.
+  const OccupancyGrid world = make_world(kCell);
+  SyntheticOptions o;
+  o.duration = 25.0;
+  const SyntheticLog log = make_log(world, o);
+  SlamParams with = world_params(), without = world_params();
+  with.scan_match.odometry = true;
+  without.scan_match.odometry = false;
+  SlamSystem a(with, Mode::kFullSlam), b(without, Mode::kFullSlam);
+  a.set_initial_pose(log.truth.front().pose);
+  b.set_initial_pose(log.truth.front().pose);
+  const Errors ea = run(a, log), eb = run(b, log);
+  EXPECT_GT(a.counters().scan_matched, a.counters().filter_updates / 2);
+  EXPECT_EQ(b.counters().scan_matched, 0);
+  EXPECT_LT(ea.rms_xy, 0.02);
+  EXPECT_LT(ea.rms_xy, eb.rms_xy);
+}
+
+
+TEST(SlamSystem, RelocalizationConvergesWhileTheRobotStandsStill) {
+  // The maze explorer's robot stands where it was put until SLAM has relocalized: no motion,
+  // only scans. The spread the roughening leaves must still count as converged.
+  const OccupancyGrid world = make_world(kCell);
+  SyntheticOptions o;
+  o.duration = 4.0;
+  o.still_time = 4.0;
+  const SyntheticLog log = make_log(world, o);
+  SlamSystem slam(world_params(), Mode::kLocalizationOnly);
+  expect_relocalizes(slam, world, log);
 }
 
 }  // namespace

@@ -27,3 +27,5 @@ slam:
     likelihood_scale: 1.0
   filter:
     resample_threshold: 1.0
+  scan_match:
+    odometry: false  # measured: the Intel relation error grows from 0.04 m to 0.3 m with it

@@ -222,8 +222,8 @@ exploration:
   home_still_heading_deg: 3.0     # deg, turning less than this during the dwell is still
 
 # SLAM (src/slam/slam_params.hpp): mbot_slam. Mapping (report Alg. 1), action model (eqs. 21-29, Table I),
-# sensor model (eqs. 30-31), particle filter (Alg. 2), relocalization. CARMEN and full-rays settings:
-# src/slam/config/*.yaml.
+# sensor model (eqs. 30-31), particle filter (Alg. 2), relocalization. The CARMEN laser logs'
+# sensor profile: config/sensors/carmen.yaml.
 slam:
   mapping:
     width_m: 20
@@ -231,11 +231,15 @@ slam:
     meters_per_cell: 0.025
     origin_x: -10
     origin_y: -10
+    grow: true
+    grow_step_m: 5
+    max_size_m: 200
     hit_odds: 3
     miss_odds: 2
     max_laser_distance: 12
     min_laser_distance: 0.1
     clear_beyond_max: true
+    update_once_per_scan: true
     anchor_first_scan: true
   action:
     k1: 0.02
@@ -282,6 +286,7 @@ slam:
     refine_iterations: 10
     min_information_ratio: 0.02
     jump_margin: 0.05
+    occupied_threshold: 9
     draw_sigma_xy: 0.002
     draw_sigma_theta: 0.002
     proposal_sigma_xy: 0.01

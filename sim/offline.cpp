@@ -81,7 +81,10 @@ OfflineResult run_offline(const OfflineScenario& scenario, const SimParams& para
       odometry = from_lcm(tel.odometry);
     }
     for (const auto& scan : out.scans) emit(t1, channels::kLidar, scan);
-    if (out.true_pose) emit(t1, channels::kTruePose, *out.true_pose);
+    if (out.true_pose) {
+      emit(t1, channels::kTruePose, *out.true_pose);
+      if (scenario.steer_on_truth) node.on_slam_pose(*out.true_pose, t1);
+    }
 
     if (path_sent && scenario.make_path && !result.path_done && node.controller().done()) {
       result.path_done = true;

@@ -1,7 +1,7 @@
 #pragma once
 // Offline mode: the whole robot side (robot, lidar, ground truth) plus the host side the logs
 // need (MBOT_TIMESYNC at timesync_hz as the serial bridge sends it, the carrot controller of
-// mbot_motion_controller following one path on odometry) on the SimCore's fixed-step clock.
+// mbot_motion_controller following one path on odometry, or on the true pose) on the SimCore's fixed-step clock.
 // Runs as fast as the CPU allows; the same inputs and seeds give the same messages, byte for
 // byte. Every message goes to a sink (e.g. an LCM log writer) with its publication time.
 #include <cstdint>
@@ -27,6 +27,9 @@ struct OfflineScenario {
   double path_at_s = 1.5;    // when the path is sent (after the first timesync)
   double duration_s = 60.0;  // hard limit
   double linger_s = 1.0;     // keep running this long after the path is done
+  /// The controller steers on TRUE_POSE (given to it as SLAM_POSE: an ideal localization) instead
+  /// of odometry, so that a long route stays on its path while odometry drifts as it does.
+  bool steer_on_truth = false;
   /// Channels passed to the sink (empty: all of them).
   std::set<std::string> channels;
 };

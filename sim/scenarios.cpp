@@ -46,9 +46,36 @@ Scenario make_scenario(const std::string& name, const std::string& data_dir) {
       s.lidar.full_rays = true;
       s.run.duration_s = 25.0;  // keeps the log under 10 MB
     }
+  } else if (name == "drive_building") {
+    return building_scenario(1);
   } else {
     throw std::invalid_argument("unknown scenario '" + name + "'");
   }
+  return s;
+}
+
+Scenario building_scenario(int64_t seed) {
+  Scenario s;
+  s.name = "drive_building";
+  s.run.channels = log_channels();
+  s.sim.maze.columns = 9;
+  s.sim.maze.rows = 9;
+  s.sim.maze.tile_size = 4.6;
+  s.sim.maze.extra_openings = 24;
+  s.sim.maze.obstacles = 12;
+  s.sim.maze.obstacle_size = 0.3;
+  s.sim.maze.seed = 100 + seed;
+  const Maze maze = Maze::generate(s.sim.maze);
+  s.world = maze.world();
+  s.sim.world = "maze";
+  s.sim.seed = 200 + seed;
+  s.lidar.seed = 300 + seed;
+  s.motion.carrot.max_speed = 0.5;
+  const std::vector<Point2> full = maze.circuit();
+  const std::vector<Point2> circuit(full.begin() + 1, full.end());
+  s.run.make_path = [circuit](const Pose2D& odom) { return motion::waypoint_path(odom, circuit); };
+  s.run.duration_s = 1500.0;
+  s.run.steer_on_truth = true;  // odometry alone would not keep a 200 m route off the walls
   return s;
 }
 

@@ -1,6 +1,8 @@
 #include "common/occupancy_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace botlab {
@@ -60,5 +62,48 @@ Point2 OccupancyGrid::cell_center(int x, int y) const {
 }
 
 void OccupancyGrid::fill(int8_t value) { std::fill(cells_.begin(), cells_.end(), value); }
+
+bool OccupancyGrid::grow_to_include(double min_x, double min_y, double max_x, double max_y, int step_cells,
+                                    int64_t max_cells, int8_t fill) {
+  if (empty() || !std::isfinite(min_x) || !std::isfinite(min_y) || !std::isfinite(max_x) || !std::isfinite(max_y) ||
+      min_x > max_x || min_y > max_y)
+    return false;
+  const double limit = kMaxCoordinate;  // beyond it, validate() refuses the grid anyway
+  if (std::abs(min_x) > limit || std::abs(max_x) > limit || std::abs(min_y) > limit || std::abs(max_y) > limit)
+    return false;
+  const int64_t step = std::max(1, step_cells);
+  // Cells needed beyond each side, from the cell indices integrate() will compute (floor of the
+  // grid coordinate), plus one cell so that rounding at a cell boundary cannot leave a point out.
+  const Point2 lo = world_to_grid(min_x, min_y), hi = world_to_grid(max_x, max_y);
+  auto need = [&](double beyond_cells) {  // beyond_cells > 0: that many cells past the edge
+    return beyond_cells <= 0.0 ? int64_t{0} : std::max(step, static_cast<int64_t>(std::ceil(beyond_cells)) + 1);
+  };
+  const int64_t left = need(-std::floor(lo.x)), bottom = need(-std::floor(lo.y));
+  const int64_t right = need(std::floor(hi.x) + 1.0 - width_), top = need(std::floor(hi.y) + 1.0 - height_);
+  if (left == 0 && bottom == 0 && right == 0 && top == 0) return false;
+  const int64_t w = width_ + left + right, h = height_ + bottom + top;
+  if (w > std::numeric_limits<int>::max() || h > std::numeric_limits<int>::max() || w * h > max_cells ||
+      w * h > kMaxCells)
+    return false;
+  const double ox = origin_x_ - static_cast<double>(left) * meters_per_cell_;
+  const double oy = origin_y_ - static_cast<double>(bottom) * meters_per_cell_;
+  try {
+    validate(static_cast<int>(w), static_cast<int>(h), meters_per_cell_, ox, oy);
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+  std::vector<int8_t> grown(static_cast<size_t>(w) * static_cast<size_t>(h), fill);
+  for (int y = 0; y < height_; ++y) {
+    const auto* src = cells_.data() + static_cast<size_t>(y) * static_cast<size_t>(width_);
+    auto* dst = grown.data() + static_cast<size_t>(y + bottom) * static_cast<size_t>(w) + static_cast<size_t>(left);
+    std::copy(src, src + width_, dst);
+  }
+  cells_ = std::move(grown);
+  width_ = static_cast<int>(w);
+  height_ = static_cast<int>(h);
+  origin_x_ = ox;
+  origin_y_ = oy;
+  return true;
+}
 
 }  // namespace botlab

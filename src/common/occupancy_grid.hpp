@@ -65,6 +65,16 @@ class OccupancyGrid {
 
   void fill(int8_t value);
 
+  /// Enlarges the grid so that it holds the world box [min_x, max_x] x [min_y, max_y]: whole
+  /// cells are added on the sides that need them (every cell keeps its value and world position;
+  /// the origin moves by whole cells), one more than needed and at least `step_cells` on a side
+  /// that grows, so a robot
+  /// driving on does not copy the grid at every scan. The new cells hold `fill`. Returns false,
+  /// leaving the grid unchanged, if the box is already inside, is not finite, or the grown grid
+  /// would exceed `max_cells` cells or a valid grid (validate()).
+  bool grow_to_include(double min_x, double min_y, double max_x, double max_y, int step_cells,
+                       int64_t max_cells = kMaxCells, int8_t fill = 0);
+
  private:
   int width_ = 0;
   int height_ = 0;

@@ -2,6 +2,7 @@
 // Occupancy grid mapping with int8 log-odds (report §II.C.1): endpoint scoring (+hit_odds on the
 // cell a ray ends in) and Bresenham ray tracing (Alg. 1, -miss_odds on every cell the ray passes
 // before its end), clamped to -128..127.
+#include <cstdint>
 #include <vector>
 
 #include "common/occupancy_grid.hpp"
@@ -30,6 +31,10 @@ class Mapper {
   void integrate(OccupancyGrid& grid, const std::vector<AdjustedRay>& rays);
 
   const CellBox& changed() const { return changed_; }
+  /// True if the last update() grew the grid (cells and origin moved: changed() is meaningless).
+  bool grew() const { return grew_; }
+  /// Scans whose rays reached beyond the grid and were clipped (growth off or at max_size_m).
+  int64_t clipped_scans() const { return clipped_scans_; }
   /// The empty grid these parameters describe.
   static OccupancyGrid make_grid(const MappingParams& params);
 
@@ -38,6 +43,10 @@ class Mapper {
   Pose2D lidar_;
   std::vector<AdjustedRay> rays_;
   CellBox changed_;
+  bool grew_ = false;
+  std::vector<uint16_t> stamps_;  // update_once_per_scan: per cell, the last scan that updated it
+  uint16_t scan_stamp_ = 0;
+  int64_t clipped_scans_ = 0;
 };
 
 }  // namespace botlab::slam

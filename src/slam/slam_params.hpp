@@ -10,16 +10,26 @@ namespace botlab::slam {
 
 /// Occupancy grid geometry and the log-odds update (report §II.C.1, Alg. 1).
 struct MappingParams {
+  // The grid a new map starts with; with `grow` it is only the start: the map grows, by whole
+  // cells and at least grow_step_m on a side, to hold every ray it is given, up to the area of a
+  // max_size_m square (beyond that, rays are clipped and counted).
   double width_m = 20.0;           // grid extent, m
   double height_m = 20.0;
   double meters_per_cell = 0.025;  // docs/protocol.md §5 default
   double origin_x = -10.0;         // world position of cell (0, 0)'s corner
   double origin_y = -10.0;
+  bool grow = true;
+  double grow_step_m = 5.0;
+  double max_size_m = 200.0;
   int hit_odds = 3;                // log-odds added to a ray's end cell
   int miss_odds = 2;               // log-odds removed from each cell a ray passes
   double max_laser_distance = 12.0;  // m; longer rays clear free space up to here, no hit
   double min_laser_distance = 0.1;   // m; shorter rays are ignored
   bool clear_beyond_max = true;      // trace free space along rays longer than max_laser_distance
+  // A scan updates each cell at most once (a hit wins over a miss), as GMapping and Cartographer
+  // do: evidence per cell then does not grow with the lidar's angular density (a log with every
+  // sample kept made walls obstacles after two scans instead of seven).
+  bool update_once_per_scan = true;
   // Full SLAM on a new map: the first scan is taken at the start pose, which is known, so it is
   // integrated until its hits are obstacles for the sensor model (sensor.occupied_threshold). Without
   // it the map has no obstacle for the first ~7 scans, the filter follows odometry meanwhile, and
@@ -33,11 +43,15 @@ struct MappingParams {
     v("meters_per_cell", meters_per_cell, "cell size (m)");
     v("origin_x", origin_x, "x of the grid's lower-left corner (m)");
     v("origin_y", origin_y, "y of the grid's lower-left corner (m)");
+    v("grow", grow, "the map grows to hold every ray (width_m x height_m is the start)");
+    v("grow_step_m", grow_step_m, "least growth of a side that grows (m)");
+    v("max_size_m", max_size_m, "the map grows up to the area of a square of this side (m)");
     v("hit_odds", hit_odds, "log-odds added where a ray ends (1..127)");
     v("miss_odds", miss_odds, "log-odds removed along a ray (1..127)");
     v("max_laser_distance", max_laser_distance, "rays are used up to this range (m)");
     v("min_laser_distance", min_laser_distance, "rays shorter than this are ignored (m)");
     v("clear_beyond_max", clear_beyond_max, "trace free space along rays beyond max_laser_distance");
+    v("update_once_per_scan", update_once_per_scan, "a scan updates each cell at most once (a hit before a miss)");
     v("anchor_first_scan", anchor_first_scan, "full SLAM: a new map's first scan (at the known start pose) makes obstacles at once");
   }
 };
@@ -159,6 +173,12 @@ struct ScanMatchParams {
   int refine_iterations = 10;
   double min_information_ratio = 0.02;
   double jump_margin = 0.05;
+  // The matcher's obstacles: log-odds above 9 (3 net hits) where the sensor model waits for 20.
+  // A wall seen for the first time becomes an obstacle for the matcher within a few scans, so the
+  // fringe of the map ahead (a wall seen at grazing angles, not yet an obstacle at 20) does not
+  // pull every match back towards the mapped part: measured on a 41 m building, RMS 1.29 m with
+  // 20, 0.11 m with 9; logs/drive_maze worst of 5 filter seeds 1.51 cm with 20, 1.06 cm with 9.
+  int occupied_threshold = 9;
   double draw_sigma_xy = 0.002;     // m
   double draw_sigma_theta = 0.002;  // rad
   double proposal_sigma_xy = 0.01;
@@ -176,6 +196,7 @@ struct ScanMatchParams {
     v("refine_iterations", refine_iterations, "Gauss-Newton steps of the local refinement (0 = none)");
     v("min_information_ratio", min_information_ratio, "smallest/largest position information below which a match is degenerate");
     v("jump_margin", jump_margin, "score (0..1) by which the window's best must beat the refined prediction to be taken");
+    v("occupied_threshold", occupied_threshold, "log-odds above which the matcher counts a cell as an obstacle (0..127)");
     v("draw_sigma_xy", draw_sigma_xy, "position std dev of the particles drawn around a match (m)");
     v("draw_sigma_theta", draw_sigma_theta, "heading std dev of the particles drawn around a match (rad)");
     v("proposal_sigma_xy", proposal_sigma_xy, "position jitter after the per-particle refinement (m)");

@@ -57,6 +57,8 @@ void validate(const SlamParams& p) {
   if (!(m.max_laser_distance > 0.0) || !(m.min_laser_distance >= 0.0) || m.min_laser_distance >= m.max_laser_distance)
     fail("mapping: need 0 <= min_laser_distance < max_laser_distance");
   if (!std::isfinite(m.origin_x) || !std::isfinite(m.origin_y)) fail("mapping.origin must be finite");
+  if (!(m.grow_step_m > 0.0) || !(m.max_size_m > 0.0) || !std::isfinite(m.grow_step_m) || !std::isfinite(m.max_size_m))
+    fail("mapping.grow_step_m and max_size_m must be > 0");
   const auto& a = p.action;
   if (!(a.k1 >= 0.0) || !(a.k2 >= 0.0) || !(a.min_dist >= 0.0) || !(a.min_theta >= 0.0) || !(a.min_sigma_rot >= 0.0) ||
       !(a.min_sigma_trans >= 0.0) || !(a.sigma_xy >= 0.0))
@@ -85,6 +87,7 @@ void validate(const SlamParams& p) {
     fail("scan_match: windows must be in 0..10 m and 0..3.2 rad");
   if (!(sm.sigma > 0.0) || sm.levels < 0 || sm.levels > 8 || sm.refine_iterations < 0 || sm.refine_iterations > 1000)
     fail("scan_match: sigma > 0, levels in 0..8, refine_iterations in 0..1000");
+  if (sm.occupied_threshold < 0 || sm.occupied_threshold > 127) fail("scan_match.occupied_threshold must be in 0..127");
   if (!(sm.min_score >= 0.0 && sm.min_score <= 1.0) || !(sm.min_information_ratio >= 0.0 && sm.min_information_ratio <= 1.0))
     fail("scan_match: min_score and min_information_ratio must be in 0..1");
   if (!(sm.jump_margin >= 0.0 && sm.jump_margin <= 1.0)) fail("scan_match: jump_margin must be in 0..1");
@@ -109,7 +112,7 @@ SlamSystem::SlamSystem(const SlamParams& params, Mode mode)
       scan_gate_(params.max_clock_jump, params.clock_jump_confirmations) {
   validate(params);
   map_ = Mapper::make_grid(params.mapping);
-  sensor_.set_map(map_);
+  set_fields();
 }
 
 void SlamSystem::reset(Mode mode, bool retain_pose) {
@@ -130,13 +133,13 @@ void SlamSystem::reset(Mode mode, bool retain_pose) {
   if (keep_map) {
     if (mode == Mode::kLocalizationOnly && !map_fixed_) {
       map_fixed_ = true;
-      sensor_.set_map(map_);  // the likelihood field of the map as it stands
+      set_fields();  // the likelihood fields of the map as it stands
     }
   } else {
     map_fixed_ = false;
     map_ = Mapper::make_grid(params_.mapping);
     map_new_ = true;
-    sensor_.set_map(map_);
+    set_fields();
   }
 }
 
@@ -145,7 +148,7 @@ void SlamSystem::set_map(const OccupancyGrid& map) {
   map_ = map;
   map_fixed_ = true;
   map_new_ = false;
-  sensor_.set_map(map_);
+  set_fields();
 }
 
 void SlamSystem::set_initial_pose(const Pose2D& pose) { initial_pose_ = pose; }
@@ -232,8 +235,26 @@ void SlamSystem::map_scan(const LaserScan& scan, const StampedPose& prev, const 
     repeats = std::max(1, params_.sensor.occupied_threshold / std::max(1, params_.mapping.hit_odds) + 1);
   }
   map_new_ = false;
-  for (int i = 0; i < repeats; ++i) mapper_.update(map_, scan, prev, cur);  // the same cells each time
-  if (mode_ == Mode::kFullSlam) sensor_.update_map(map_, mapper_.changed());
+  bool grew = false;
+  for (int i = 0; i < repeats; ++i) {
+    mapper_.update(map_, scan, prev, cur);  // the same cells each time
+    grew = grew || mapper_.grew();
+  }
+  counters_.map_growths += grew ? 1 : 0;
+  counters_.clipped_scans = mapper_.clipped_scans();
+  if (mode_ != Mode::kFullSlam) return;
+  if (grew) {
+    set_fields();  // cells moved: the likelihood fields anew
+  } else {
+    sensor_.update_map(map_, mapper_.changed());
+    if (own_match_field()) {
+      if (match_field_.width() != map_.width() || match_field_.height() != map_.height()) {
+        match_field_.compute(map_, params_.scan_match.occupied_threshold, params_.sensor.search_range);
+      } else {
+        match_field_.update(map_, mapper_.changed());
+      }
+    }
+  }
 }
 
 bool SlamSystem::process_scan(const LaserScan& scan) {
@@ -393,13 +414,28 @@ void SlamSystem::run_filter(const LaserScan& scan, const StampedPose& odom_prev,
 
 namespace botlab::slam {
 
+bool SlamSystem::own_match_field() const {
+  return mode_ == Mode::kFullSlam && (params_.scan_match.odometry || params_.scan_match.proposal) &&
+         params_.scan_match.occupied_threshold != params_.sensor.occupied_threshold;
+}
+
+void SlamSystem::set_fields() {
+  sensor_.set_map(map_);
+  if (own_match_field()) {
+    match_field_.compute(map_, params_.scan_match.occupied_threshold, params_.sensor.search_range);
+  } else {
+    match_field_ = ObstacleDistanceField{};
+  }
+}
+
 void SlamSystem::match_odometry(const Pose2D& odom_ref, const Pose2D& odom_cur) {
   last_match_ = ScanMatchResult{};
   const Pose2D predicted = compose(filter_pose_.pose, relative(odom_ref, odom_cur));
   last_match_.pose = predicted;
   sensor_.ray_ends(points_);
   if (points_.empty() || !sensor_.has_map()) return;
-  matcher_.set_field(&sensor_.field(), sensor_.origin_x(), sensor_.origin_y(), sensor_.meters_per_cell());
+  matcher_.set_field(own_match_field() ? &match_field_ : &sensor_.field(), sensor_.origin_x(), sensor_.origin_y(),
+                     sensor_.meters_per_cell());
   last_match_ = matcher_.match(points_, predicted);
   if (!last_match_.found) {
     ++counters_.scan_match_rejected;

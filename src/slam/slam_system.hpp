@@ -68,6 +68,8 @@ struct SlamCounters {
   int64_t scan_matched = 0;     // scan_match: good matches used as the odometry increment
   int64_t scan_match_degenerate = 0;  // matches used only across their weak direction
   int64_t scan_match_rejected = 0;    // no pose of the window scored min_score: odometry used
+  int64_t map_growths = 0;      // scans after which the map had grown (mapping.grow)
+  int64_t clipped_scans = 0;    // scans with rays beyond the map that could not grow (mapping.max_size_m)
 };
 
 struct RelocalizationResult {
@@ -147,9 +149,14 @@ class SlamSystem {
   Mapper mapper_;
   ActionModel action_;
   SensorModel sensor_;
+  // The scan matcher's obstacles: log-odds above scan_match.occupied_threshold (its own field when
+  // that differs from the sensor model's threshold).
+  ObstacleDistanceField match_field_;
   ParticleFilter filter_;
   ScanMatcher matcher_;
   ScanMatchResult last_match_;
+  bool own_match_field() const;
+  void set_fields();  // both likelihood fields from the whole map
   std::vector<Point2> points_;
   PoseBuffer odometry_;
   PoseBuffer external_;

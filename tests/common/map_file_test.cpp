@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "common/map_file.hpp"
 
@@ -26,6 +27,46 @@ TEST(Grid, RejectsAbsurdSizes) {
   EXPECT_THROW(OccupancyGrid(5, 5, 0.0, 0, 0), std::invalid_argument);
   EXPECT_THROW(OccupancyGrid(100000, 100000, 0.05, 0, 0), std::invalid_argument);
   EXPECT_THROW(OccupancyGrid(5, 5, 0.05, std::nan(""), 0), std::invalid_argument);
+}
+
+TEST(Grid, GrowToIncludeKeepsEveryCellAtItsWorldPlace) {
+  OccupancyGrid g(4, 3, 0.5, -1.0, -1.0);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x) g(x, y) = static_cast<int8_t>(10 * y + x);
+  EXPECT_FALSE(g.grow_to_include(-1.0, -1.0, 0.9, 0.4, 2));  // already inside
+  ASSERT_TRUE(g.grow_to_include(-1.7, -1.0, 3.2, 0.4, 2, OccupancyGrid::kMaxCells, -5));
+  // Left: -1.7 is in cell -2, so 2 cells plus one; right: 3.2 is in cell 8, 5 cells beyond the
+  // last (3), plus one; y unchanged.
+  EXPECT_DOUBLE_EQ(g.origin_x(), -2.5);
+  EXPECT_DOUBLE_EQ(g.origin_y(), -1.0);
+  EXPECT_EQ(g.width(), 13);
+  EXPECT_EQ(g.height(), 3);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x) {
+      const Point2 c{-1.0 + (x + 0.5) * 0.5, -1.0 + (y + 0.5) * 0.5};
+      EXPECT_EQ(g.at(g.world_to_cell(c.x, c.y)), 10 * y + x);
+    }
+  EXPECT_EQ(g(0, 0), -5);
+  EXPECT_EQ(g(12, 2), -5);
+  // A small overhang still adds the step (here 3 cells at the bottom, where 2 would do).
+  ASSERT_TRUE(g.grow_to_include(-2.0, -1.1, 0.0, 0.0, 3));
+  EXPECT_DOUBLE_EQ(g.origin_y(), -2.5);
+  EXPECT_EQ(g.height(), 6);
+  EXPECT_EQ(g.at(g.world_to_cell(-0.75, -0.75)), 0 + 0);  // old cell (0, 0)
+  EXPECT_EQ(g.at(g.world_to_cell(0.75, 0.25)), 10 * 2 + 3);
+}
+
+TEST(Grid, GrowToIncludeRefusesNonFiniteAndTooLarge) {
+  OccupancyGrid g(4, 4, 0.5, 0.0, 0.0);
+  EXPECT_FALSE(g.grow_to_include(std::nan(""), 0.0, 1.0, 1.0, 1));
+  EXPECT_FALSE(g.grow_to_include(0.0, 0.0, std::numeric_limits<double>::infinity(), 1.0, 1));
+  EXPECT_FALSE(g.grow_to_include(0.0, 0.0, 1e12, 1.0, 1));
+  EXPECT_FALSE(g.grow_to_include(0.0, 0.0, 100.0, 100.0, 1, 1000));  // 200 x 200 cells > 1000
+  EXPECT_FALSE(g.grow_to_include(0.0, 0.0, 3e5, 3e5, 1));  // beyond kMaxCells
+  EXPECT_EQ(g.width(), 4);
+  EXPECT_EQ(g.height(), 4);
+  EXPECT_TRUE(g.grow_to_include(0.0, 0.0, 10.0, 1.0, 1, 1000));  // x = 10 is in cell 20: 22 x 4 cells
+  EXPECT_EQ(g.width(), 22);
 }
 
 TEST(MapFile, TextRoundTrip) {

@@ -183,6 +183,46 @@ TEST(AStar, PathIsPrunedStartsAtStartEndsAtGoalAndKeepsClearance) {
   EXPECT_GT(min_clear_with, 0.1);
 }
 
+TEST(AStar, PlansTheSameOnAMapThatGrewAndMovedItsOrigin) {
+  // SLAM's map grows (mapping.grow): the next SLAM_MAP has more cells (unknown) and another
+  // origin. The planner works in world coordinates: the same query gives the same path.
+  OccupancyGrid g = grid_from_rows({
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+      "..........#######.............",
+      "..........#######.............",
+      "..........#######.............",
+      "..........#######.............",
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+  }, 0.05, -0.4, -0.3);
+  AStarPlanner planner;
+  planner.set_map(g);
+  const Pose2D start{-0.28, -0.08, 0.0}, goal{0.95, -0.12, 0.0};
+  const PlanResult before = planner.plan(start, goal);
+  ASSERT_TRUE(before.ok()) << before.reason;
+  ASSERT_TRUE(g.grow_to_include(-1.3, -0.9, 2.1, 0.6, 4));  // new cells unknown
+  ASSERT_NE(g.origin_x(), -0.4);
+  planner.set_map(g);
+  const PlanResult after = planner.plan(start, goal);
+  ASSERT_TRUE(after.ok()) << after.reason;
+  ASSERT_EQ(after.path.size(), before.path.size());
+  for (size_t i = 0; i < after.path.size(); ++i) {
+    EXPECT_NEAR(after.path[i].x, before.path[i].x, 1e-9) << i;
+    EXPECT_NEAR(after.path[i].y, before.path[i].y, 1e-9) << i;
+  }
+}
+
 TEST(AStar, SafetyCostPushesPathsAwayFromWalls) {
   // A 2 m wide corridor: the cheapest path runs down its middle, not along a wall.
   std::vector<std::string> rows(42, std::string(80, '.'));

@@ -15,3 +15,6 @@ add_dependencies(slam_logs_test mbot_slam slam_eval carmen2lcm)
 botlab_add_benchmark(slam_bench SOURCES slam_bench.cpp DEPS slam_test_support)
 botlab_add_test(slam_process_test SOURCES slam_process_test.cpp DEPS slam_test_support nlohmann_json::nlohmann_json LABEL integration TIMEOUT 300)
 add_dependencies(slam_process_test mbot_slam)
+
+# Full SLAM at defaults through a simulated 41 m building (tests/slam/slam_building_test.cpp).
+botlab_add_test(slam_building_test SOURCES slam_building_test.cpp DEPS botlab_sim botlab_slam LABEL integration TIMEOUT 600)

@@ -55,6 +55,29 @@ TEST(Mapper, EndpointHitAndFreeTrace) {
   EXPECT_EQ(grid(end.x + 1, end.y), 0);
 }
 
+TEST(Mapper, AScanUpdatesEachCellOnceAHitBeforeAMiss) {
+  // Four rays end in one cell and cross the same free cells: once per scan (the default) that
+  // cell gains hit_odds once and each free cell loses miss_odds once; per ray they count four
+  // times. A cell one ray ends in and another crosses is a hit.
+  LaserScan scan;
+  scan.utime = 1000;
+  scan.ranges = {1.0f, 1.001f, 1.002f, 1.003f, 0.55f};
+  scan.thetas = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+  scan.times = {1000, 1000, 1000, 1000, 1000};
+  const StampedPose pose{1000, {0.01, 0.01, 0.0}};
+  for (const bool once : {true, false}) {
+    auto p = small_params();
+    p.update_once_per_scan = once;
+    Mapper mapper(p);
+    OccupancyGrid grid = Mapper::make_grid(p);
+    mapper.update(grid, scan, pose, pose);
+    const int n = once ? 1 : 4;
+    EXPECT_EQ(grid.at(grid.world_to_cell(1.01, 0.01)), 3 * n) << once;
+    EXPECT_EQ(grid.at(grid.world_to_cell(0.3, 0.01)), -2 * (once ? 1 : 5)) << once;
+    EXPECT_EQ(grid.at(grid.world_to_cell(0.56, 0.01)), once ? 3 : 3 - 2 * 4) << once;
+  }
+}
+
 TEST(Mapper, ClampsToInt8Range) {
   auto p = small_params();
   p.hit_odds = 100;
@@ -101,13 +124,61 @@ TEST(Mapper, BeyondMaxClearsButNeverMarksOccupied) {
   for (int8_t v : g2.cells()) ASSERT_EQ(v, 0);
 }
 
-TEST(Mapper, RaysLeavingTheGridAreClipped) {
-  const auto p = small_params();
+TEST(Mapper, WithoutGrowthRaysLeavingTheGridAreClippedAndCounted) {
+  auto p = small_params();
+  p.grow = false;
   Mapper mapper(p);
   OccupancyGrid grid = Mapper::make_grid(p);
   const StampedPose pose{1000, {1.9, 0.0, 0.0}};
   mapper.update(grid, one_ray(5.0f), pose, pose);  // end far outside: no crash, cells inside freed
   EXPECT_EQ(grid.at(grid.world_to_cell(1.97, 0.0)), -2);
+  EXPECT_EQ(grid.width(), 80);
+  EXPECT_FALSE(mapper.grew());
+  EXPECT_EQ(mapper.clipped_scans(), 1);
+}
+
+TEST(Mapper, TheMapGrowsToHoldARayLeavingIt) {
+  auto p = small_params();
+  p.grow_step_m = 1.0;
+  Mapper mapper(p);
+  OccupancyGrid grid = Mapper::make_grid(p);
+  const StampedPose pose{1000, {1.9, 0.01, 0.0}};
+  mapper.update(grid, one_ray(5.0f), pose, pose);  // ends at x = 6.9, 4.9 m beyond the grid
+  EXPECT_TRUE(mapper.grew());
+  EXPECT_EQ(mapper.clipped_scans(), 0);
+  EXPECT_DOUBLE_EQ(grid.origin_x(), -2.0);  // grew on the right only
+  EXPECT_DOUBLE_EQ(grid.origin_y(), -2.0);
+  EXPECT_EQ(grid.height(), 80);
+  EXPECT_GE(grid.width() * grid.meters_per_cell(), 8.9);
+  EXPECT_EQ(grid.at(grid.world_to_cell(6.9, 0.01)), 3);  // the hit is in the map
+  EXPECT_EQ(grid.at(grid.world_to_cell(4.0, 0.01)), -2);
+  // Behind the robot: growth of at least grow_step_m (1 m = 20 cells) on the left.
+  const int width = grid.width();
+  mapper.update(grid, one_ray(4.52f, static_cast<float>(M_PI)), pose, pose);  // ends at x = -2.62
+  EXPECT_TRUE(mapper.grew());
+  EXPECT_NEAR(grid.origin_x(), -3.0, 1e-9);
+  EXPECT_EQ(grid.width(), width + 20);
+  EXPECT_EQ(grid.at(grid.world_to_cell(6.9, 0.01)), 3);  // earlier cells kept their places
+  EXPECT_EQ(grid.at(grid.world_to_cell(-2.62, 0.01)), 3);
+  // Inside: no growth.
+  mapper.update(grid, one_ray(1.0f), pose, pose);
+  EXPECT_FALSE(mapper.grew());
+}
+
+TEST(Mapper, GrowthStopsAtMaxSizeAndTheRestIsClipped) {
+  auto p = small_params();
+  p.max_size_m = 5.0;  // 25 m^2 (10,000 cells) at most
+  Mapper mapper(p);
+  OccupancyGrid grid = Mapper::make_grid(p);
+  const StampedPose pose{1000, {0.0, 0.01, 0.0}};
+  mapper.update(grid, one_ray(11.0f), pose, pose);  // would need 13 x 4 m
+  EXPECT_FALSE(mapper.grew());
+  EXPECT_EQ(mapper.clipped_scans(), 1);
+  EXPECT_EQ(grid.width(), 80);
+  mapper.update(grid, one_ray(4.0f), pose, pose);  // 6.1 x 4 m fits (the 5 m step would not)
+  EXPECT_TRUE(mapper.grew());
+  EXPECT_EQ(grid.at(grid.world_to_cell(4.0, 0.01)), 3);
+  EXPECT_LE(grid.num_cells(), 100 * 100);
 }
 
 TEST(MovingScan, EachRayUsesThePoseAtItsTime) {

@@ -54,9 +54,10 @@ TEST(DriveMaze, FullSlam500Particles) {
   }
 }
 
-TEST(DriveMaze, FullSlam500ParticlesFullRays) {
-  const auto j = replay_and_eval("full_rays", kLogs + "drive_maze_full_rays.log",
-                                 "--num-particles 500 --initial-pose-from-truth --config " + kRepo + "/src/slam/config/full_rays.yaml",
+TEST(DriveMaze, FullSlam500ParticlesFullRaysAtDefaults) {
+  // Every lidar sample kept (four times the rays): the defaults serve it (a scan updates a cell
+  // once, so evidence does not grow with the ray density).
+  const auto j = replay_and_eval("full_rays", kLogs + "drive_maze_full_rays.log", "--num-particles 500 --initial-pose-from-truth",
                                  "--align none --log " + kLogs + "drive_maze_full_rays.log");
   EXPECT_LE(j["pose_error"]["translation_m"]["rms"].get<double>(), 0.03);
   EXPECT_LE(j["pose_error"]["rotation_deg"]["rms"].get<double>(), 1.5);
@@ -99,7 +100,7 @@ TEST(RealData, IntelFullSlamRelationError) {
   const std::string lcm = temp_dir("intel.lcm");
   const std::string d = kData + "/carmen/";
   ASSERT_EQ(run_command(kBin + "/carmen2lcm " + d + "intel_gfs_rawodom_910.json.gz " + lcm + " --truth " + d + "intel_corrected_log_910.json.gz").status, 0);
-  const auto j = replay_and_eval("intel", lcm, "--num-particles 500 --config " + kRepo + "/src/slam/config/carmen.yaml",
+  const auto j = replay_and_eval("intel", lcm, "--num-particles 500 --config " + kRepo + "/config/sensors/carmen.yaml",
                                  "--log " + lcm + " --relations " + d + "intel.relations --map " + temp_dir("intel") + "/map.map");
   EXPECT_EQ(j["relation_error"]["used"].get<int>(), 90);
   // GMapping scores 0.036 m, raw odometry 3.31 m on these 90 relations.
@@ -111,7 +112,7 @@ TEST(RealData, MitCsailFullSlam) {
   const std::string lcm = temp_dir("csail.lcm");
   const std::string d = kData + "/carmen/";
   ASSERT_EQ(run_command(kBin + "/carmen2lcm " + d + "mit-csail.clf.gz " + lcm + " --truth " + d + "csail.corrected.log.gz").status, 0);
-  const auto j = replay_and_eval("csail", lcm, "--num-particles 500 --config " + kRepo + "/src/slam/config/carmen_csail.yaml",
+  const auto j = replay_and_eval("csail", lcm, "--num-particles 500 --config " + kRepo + "/config/sensors/carmen.yaml",
                                  "--log " + lcm + " --map " + temp_dir("csail") + "/map.map");
   EXPECT_LT(j["pose_error"]["translation_m"]["rms"].get<double>(), 1.5);
   EXPECT_LT(j["pose_error"]["translation_m"]["rms"].get<double>(), j["odometry_pose_error"]["translation_m"]["rms"].get<double>() / 5);

@@ -295,6 +295,70 @@ TEST(SlamSystem, FullSlamAnchorsTheNewMapOnItsFirstScan) {
   }
 }
 
+TEST(SlamSystem, FullSlamGrowsTheMapFromASmallStartAndTracksAsOnTheWholeGrid) {
+  // The map starts as 2 m x 2 m around the robot; the room is 8 m x 8 m. With mapping.grow the map
+  // grows to hold every ray (the likelihood field and the scan matcher follow), nothing is
+  // clipped, and the filter tracks as well as on a grid that held the room from the start.
+  const OccupancyGrid world = make_world(kCell);
+  SyntheticOptions o;
+  o.duration = 25.0;
+  const SyntheticLog log = make_log(world, o);
+  const Pose2D start = log.truth.front().pose;
+  SlamParams whole = world_params(), small = world_params();
+  small.mapping.width_m = small.mapping.height_m = 2.0;
+  small.mapping.origin_x = start.x - 1.0;
+  small.mapping.origin_y = start.y - 1.0;
+  small.mapping.grow_step_m = 0.5;
+  SlamSystem a(whole, Mode::kFullSlam), b(small, Mode::kFullSlam);
+  a.set_initial_pose(start);
+  b.set_initial_pose(start);
+  const Errors ea = run(a, log), eb = run(b, log);
+  EXPECT_GT(b.counters().map_growths, 0);
+  EXPECT_EQ(b.counters().clipped_scans, 0);
+  const OccupancyGrid& m = b.map();  // holds the room's inner faces, +-3.8 m
+  EXPECT_LE(m.origin_x(), -3.8);
+  EXPECT_LE(m.origin_y(), -3.8);
+  EXPECT_GE(m.origin_x() + m.width() * kCell, 3.8);
+  EXPECT_GE(m.origin_y() + m.height() * kCell, 3.8);
+  EXPECT_LT(eb.rms_xy, 0.02);
+  EXPECT_LT(eb.rms_xy, 1.5 * ea.rms_xy + 0.002);
+  EXPECT_GE(map_quality(b.map(), world).recall, 0.9);
+  // Without growth the same start clips the room: the test above would fail.
+  small.mapping.grow = false;
+  SlamSystem c(small, Mode::kFullSlam);
+  c.set_initial_pose(start);
+  run(c, log);
+  EXPECT_GT(c.counters().clipped_scans, 100);
+  EXPECT_EQ(c.map().width() * kCell, 2.0);
+  EXPECT_LT(map_quality(c.map(), world).recall, 0.5);
+}
+
+TEST(SlamSystem, TheScanMatcherCountsNewWallsAsObstaclesBeforeTheSensorModelDoes) {
+  // A map whose walls are young (log-odds 12: four net hits): obstacles for the matcher
+  // (scan_match.occupied_threshold 9), not yet for the sensor model (20). Full SLAM on it matches
+  // its next scans; with the matcher's threshold at the sensor model's it finds nothing to match
+  // until its own hits have raised the walls above 20 (three scans).
+  OccupancyGrid young = make_world(kCell);
+  for (int8_t& v : young.cells()) v = v > 0 ? 12 : v;
+  SyntheticOptions o;
+  o.duration = 1.0;
+  o.still_time = 0.0;  // driving: every scan is matched
+  const SyntheticLog log = make_log(young, o);
+  ASSERT_GE(log.scans.size(), 3u);
+  for (const int threshold : {9, 20}) {
+    SlamParams p = world_params();
+    p.scan_match.occupied_threshold = threshold;
+    SlamSystem slam(p, Mode::kFullSlam);
+    slam.set_map(young);
+    slam.set_initial_pose(log.truth.front().pose);
+    size_t oi = 0;
+    ASSERT_EQ(feed(slam, log, INT64_MIN, log.scans[2].end_time() + 1, oi), 3);
+    const SlamCounters& c = slam.counters();
+    EXPECT_EQ(c.scan_matched + c.scan_match_rejected + c.scan_match_degenerate, 2) << "scans 2 and 3 are matched";
+    EXPECT_EQ(c.scan_matched, threshold == 9 ? 2 : 0) << threshold;
+  }
+}
+
 TEST(SlamSystem, ScanMatchedProposalBeatsOdometryOnTheFilterAlone) {
   // The synthetic odometry errs 3 % in scale and 0.03 rad/m in heading: drawing the particles
   // around the scan match tracks the truth closer than moving them by odometry.

@@ -231,9 +231,10 @@ int run_replay(const Options& o, const SlamParams& params, const std::optional<O
   fs::create_directories(o.output_dir);
   const fs::path out(o.output_dir);
   const SlamSystem& slam = runner.slam();
-  save_map_file((out / "map.map").string(), slam.map());
+  const OccupancyGrid known = crop_to_observed(slam.map(), 4);  // .map export: known space only
+  save_map_file((out / "map.map").string(), known);
   {
-    const OccupancyGrid shown = crop_to_observed(slam.map());
+    const OccupancyGrid& shown = known;
     viz::GridImage img(shown, shown.width() > 1200 ? 1 : 2);
     std::vector<Point2> path;
     for (const auto& p : runner.trajectory()) path.push_back({p.pose.x, p.pose.y});
@@ -285,6 +286,12 @@ int run_replay(const Options& o, const SlamParams& params, const std::optional<O
   dropped["log_truncated"] = reader.truncated();
   j["dropped"] = dropped;
   j["reinvigorations"] = c.reinvigorations;
+  j["map"] = {{"width", slam.map().width()},
+              {"height", slam.map().height()},
+              {"origin", {slam.map().origin_x(), slam.map().origin_y()}},
+              {"meters_per_cell", slam.map().meters_per_cell()},
+              {"growths", c.map_growths},
+              {"clipped_scans", c.clipped_scans}};
   if (params.scan_match.odometry || params.scan_match.proposal) {
     j["scan_match"] = {{"matched", c.scan_matched}, {"degenerate", c.scan_match_degenerate}, {"rejected", c.scan_match_rejected}};
   }
@@ -454,7 +461,7 @@ int run_live(const Options& o, const SlamParams& params, std::optional<Occupancy
     }
   }
   if (!o.save_map.empty()) {
-    save_map_file(o.save_map, runner.slam().map());
+    save_map_file(o.save_map, crop_to_observed(runner.slam().map(), 4));
     std::fprintf(stderr, "mbot_slam: saved the map to %s\n", o.save_map.c_str());
   } else {
     std::fprintf(stderr, "mbot_slam: map not saved (--save-map FILE saves it on exit)\n");

@@ -6,7 +6,7 @@
 # fit. Also the Intel 910-scan subset with its own raw odometry (Kuemmerle relation error) and
 # mit-csail raw against its corrected log. Prints one line per run and, per log, the worst run.
 # Usage: CARMEN_DIR=/path/to/carmen src/slam/tools/carmen_eval.sh [OUT_DIR] [-- extra mbot_slam args]
-#   env: CONFIG (default src/slam/config/carmen.yaml), PARTICLES (500), NOISE_SEEDS ("1 2 3"),
+#   env: CONFIG (default config/sensors/carmen.yaml), PARTICLES (500), NOISE_SEEDS ("1 2 3"),
 #        FILTER_SEEDS ("1 2 3"), LOGS ("intel csail intel910 mitcsail"), BIN (build/bin)
 # Exit 77 (skipped) when CARMEN_DIR is not set or the data is missing.
 set -euo pipefail
@@ -16,7 +16,7 @@ OUT="$ROOT/out/carmen_eval"
 if [ $# -gt 0 ] && [ "$1" != "--" ]; then OUT="$1"; shift; fi
 [ $# -gt 0 ] && [ "$1" = "--" ] && shift
 EXTRA=("$@")
-CONFIG="${CONFIG:-$ROOT/src/slam/config/carmen.yaml}"
+CONFIG="${CONFIG:-$ROOT/config/sensors/carmen.yaml}"
 PARTICLES="${PARTICLES:-500}"
 NOISE_SEEDS="${NOISE_SEEDS:-1 2 3}"
 FILTER_SEEDS="${FILTER_SEEDS:-1 2 3}"

@@ -8,7 +8,7 @@ BIN="$ROOT/build/bin"
 OUT="${1:-$ROOT/out/slam_eval}"
 LOGS="$ROOT/logs"
 CARMEN="$ROOT/data/carmen"
-CFG="$ROOT/src/slam/config"
+CARMEN_PROFILE="$ROOT/config/sensors/carmen.yaml"
 mkdir -p "$OUT"
 replay() { local name=$1 log=$2; shift 2; "$BIN/mbot_slam" --replay "$log" --quiet --output-dir "$OUT/$name" "$@"; }
 evaluate() { local name=$1; shift; echo "== $name"; "$BIN/slam_eval" --estimate "$OUT/$name/trajectory.tum" --output-dir "$OUT/$name" "$@"; }
@@ -20,8 +20,7 @@ evaluate localization --log "$LOGS/drive_maze.log" --align none
 replay full_slam "$LOGS/drive_maze.log" --num-particles 500 --initial-pose-from-truth --particles-every 20
 evaluate full_slam --log "$LOGS/drive_maze.log" --align none --map "$OUT/full_slam/map.map" \
   --truth-map "$LOGS/drive_maze.map" --particles "$OUT/full_slam/particles.txt"
-replay full_slam_full_rays "$LOGS/drive_maze_full_rays.log" --num-particles 500 --initial-pose-from-truth \
-  --config "$CFG/full_rays.yaml"
+replay full_slam_full_rays "$LOGS/drive_maze_full_rays.log" --num-particles 500 --initial-pose-from-truth
 evaluate full_slam_full_rays --log "$LOGS/drive_maze_full_rays.log" --align none --map "$OUT/full_slam_full_rays/map.map" \
   --truth-map "$LOGS/drive_maze_full_rays.map"
 replay drive_square "$LOGS/drive_square.log" --num-particles 300 --initial-pose-from-truth --particles-every 10
@@ -47,8 +46,8 @@ done
 echo "relocalization: $good/20 within 5 cm, 3 deg and 10 s of log time"
 
 "$BIN/carmen2lcm" "$CARMEN/intel_gfs_rawodom_910.json.gz" "$OUT/intel.lcm" --truth "$CARMEN/intel_corrected_log_910.json.gz"
-replay intel "$OUT/intel.lcm" --num-particles 500 --config "$CFG/carmen.yaml"
+replay intel "$OUT/intel.lcm" --num-particles 500 --config "$CARMEN_PROFILE"
 evaluate intel --log "$OUT/intel.lcm" --relations "$CARMEN/intel.relations" --map "$OUT/intel/map.map"
 "$BIN/carmen2lcm" "$CARMEN/mit-csail.clf.gz" "$OUT/csail.lcm" --truth "$CARMEN/csail.corrected.log.gz"
-replay csail "$OUT/csail.lcm" --num-particles 500 --config "$CFG/carmen_csail.yaml"
+replay csail "$OUT/csail.lcm" --num-particles 500 --config "$CARMEN_PROFILE"
 evaluate csail --log "$OUT/csail.lcm" --map "$OUT/csail/map.map"

@@ -1,7 +1,7 @@
 # SLAM: mapping, action and sensor models, particle filter, relocalization (plain classes).
 botlab_library(botlab_slam
   SOURCES laser_scan.cpp mapping.cpp action_model.cpp obstacle_distance.cpp sensor_model.cpp
-          particle_filter.cpp slam_system.cpp slam_runner.cpp evaluation.cpp checkpoint.cpp scan_matcher.cpp
+          particle_filter.cpp slam_system.cpp slam_runner.cpp slam_node.cpp evaluation.cpp checkpoint.cpp scan_matcher.cpp
   PUBLIC_DEPS botlab_common)
 
 botlab_executable(mbot_slam SOURCES apps/mbot_slam_main.cpp DEPS botlab_slam botlab_viz nlohmann_json::nlohmann_json)

@@ -32,6 +32,7 @@
 #include "slam/checkpoint.hpp"
 #include "slam/evaluation.hpp"
 #include "common/grid_crop.hpp"
+#include "slam/slam_node.hpp"
 #include "slam/slam_runner.hpp"
 
 namespace {
@@ -61,17 +62,6 @@ Mode mode_of(const Options& o) {
   return Mode::kFullSlam;
 }
 
-Mode mode_from_code(int code) {
-  switch (code) {
-    case 0: return Mode::kMappingOnly;
-    case 1: return Mode::kActionOnly;
-    case 2: return Mode::kLocalizationOnly;
-    case 3: return Mode::kFullSlam;
-    case 99: return Mode::kIdle;
-    default: return Mode::kInvalid;
-  }
-}
-
 Pose2D parse_pose(const std::string& text) {
   std::istringstream in(text);
   Pose2D p;
@@ -95,20 +85,6 @@ void write_relocalization(const std::string& path, const RelocalizationResult& r
   char line[200];
   std::snprintf(line, sizeof line, "%.6f %.6f %.6f %.6f\n", r.utime * 1e-6, r.pose.x, r.pose.y, r.pose.theta);
   write_text(path, line);
-}
-
-mbot_lcm_msgs::particles_t particles_message(const SlamSystem& slam) {
-  mbot_lcm_msgs::particles_t msg;
-  msg.utime = slam.pose().utime;
-  const auto& ps = slam.particles();
-  msg.num_particles = static_cast<int32_t>(ps.size());
-  msg.particles.resize(ps.size());
-  for (size_t i = 0; i < ps.size(); ++i) {
-    msg.particles[i].pose = to_lcm(ps[i].pose, msg.utime);
-    msg.particles[i].parent_pose = to_lcm(ps[i].parent, msg.utime);
-    msg.particles[i].weight = ps[i].weight;
-  }
-  return msg;
 }
 
 void configure(SlamSystem& slam, const Options& o, const std::optional<OccupancyGrid>& map) {
@@ -328,16 +304,21 @@ int run_replay(const Options& o, const SlamParams& params, const std::optional<O
 // ---------------------------------------------------------------------------------------------
 int run_live(const Options& o, const SlamParams& params, std::optional<OccupancyGrid> map) {
   LcmBus bus(resolve_lcm_url(o.lcm_url));
-  Mode mode = o.listen_for_mode ? Mode::kIdle : mode_of(o);
-  std::string map_path = o.map_file;
-  SlamRunner runner(params, mode);
-  configure(runner.slam(), o, map);
+  SlamNodeOptions no;
+  no.relocalize_on_reset = o.relocalize_on_reset;
+  no.continue_in_slam = o.continue_in_slam;
+  no.checkpoints = !o.state_dir.empty();
+  no.checkpoint_period_s = o.checkpoint_period;
+  no.map_path = o.map_file;
+  const Mode mode = o.listen_for_mode ? Mode::kIdle : mode_of(o);
+  SlamNode node(params, mode, no, map);
+  configure(node.runner().slam(), o, map);
   // A checkpoint of an earlier run (killed): continue on its map, in its frame.
   if (!o.state_dir.empty() && (mode == Mode::kFullSlam || mode == Mode::kLocalizationOnly)) {
     try {
       if (auto ck = load_checkpoint(o.state_dir)) {
-        if (mode == Mode::kFullSlam) runner.slam().set_map(ck->map);
-        runner.slam().resume_from(ck->pose.pose, ck->odometry);
+        if (mode == Mode::kFullSlam) node.runner().slam().set_map(ck->map);
+        node.runner().slam().resume_from(ck->pose.pose, ck->odometry);
         std::fprintf(stderr, "mbot_slam: resuming from %s at (%.3f, %.3f, %.3f)\n", checkpoint_path(o.state_dir).c_str(),
                      ck->pose.pose.x, ck->pose.pose.y, ck->pose.pose.theta);
       }
@@ -345,123 +326,48 @@ int run_live(const Options& o, const SlamParams& params, std::optional<Occupancy
       std::fprintf(stderr, "mbot_slam: ignoring the checkpoint: %s\n", e.what());
     }
   }
-  int64_t last_checkpoint = 0;
-  int64_t last_map = 0;
-  const auto map_period = static_cast<int64_t>(params.map_publish_period * 1e6);
-  bool recorded = false;
-  runner.on_update = [&](const SlamSystem& s) {
-    // Mapping-only takes its poses from SLAM_POSE: publishing them again would feed them back.
-    if (s.mode() != Mode::kMappingOnly) {
-      bus.publish(channels::kSlamPose, to_lcm(s.pose().pose, s.pose().utime));
-      bus.publish(channels::kSlamParticles, particles_message(s));
-    }
-    if (!recorded && s.relocalization().converged) {
-      recorded = true;
-      const RelocalizationResult& r = s.relocalization();
-      std::fprintf(stderr, "mbot_slam: relocalized at (%.3f, %.3f, %.1f deg) after %d updates, %.1f s\n", r.pose.x,
-                   r.pose.y, r.pose.theta * 180.0 / M_PI, r.updates, static_cast<double>(r.utime - r.started) * 1e-6);
-      write_relocalization(o.relocalization_file.empty() ? "relocalized_pose.txt" : o.relocalization_file, r);
-      if (o.continue_in_slam) runner.slam().reset(Mode::kFullSlam, true);
-    }
-  };
-  bus.subscribe<mbot_lcm_msgs::pose2D_t>(channels::kOdometry, [&](const mbot_lcm_msgs::pose2D_t& m) { runner.on_odometry(m, now_utime()); });
-  bus.subscribe<mbot_lcm_msgs::lidar_t>(channels::kLidar, [&](const mbot_lcm_msgs::lidar_t& m) { runner.on_lidar(m, now_utime()); });
+  bus.subscribe<mbot_lcm_msgs::pose2D_t>(channels::kOdometry, [&](const mbot_lcm_msgs::pose2D_t& m) { node.on_odometry(m, now_utime()); });
+  bus.subscribe<mbot_lcm_msgs::lidar_t>(channels::kLidar, [&](const mbot_lcm_msgs::lidar_t& m) { node.on_lidar(m, now_utime()); });
   const std::string pose_channel = o.pose_channel == "auto" ? channels::kSlamPose : o.pose_channel;
-  bus.subscribe<mbot_lcm_msgs::pose2D_t>(pose_channel, [&](const mbot_lcm_msgs::pose2D_t& m) {
-    if (runner.slam().mode() == Mode::kMappingOnly) runner.on_external_pose(m, now_utime());
-  });
-  int64_t resets_rejected = 0;
-  int64_t last_status = 0;  // SLAM_STATUS: every second, and at once after a reset
+  bus.subscribe<mbot_lcm_msgs::pose2D_t>(pose_channel, [&](const mbot_lcm_msgs::pose2D_t& m) { node.on_mapping_pose(m, now_utime()); });
   bus.subscribe<mbot_lcm_msgs::mbot_slam_reset_t>(channels::kSystemReset, [&](const mbot_lcm_msgs::mbot_slam_reset_t& m) {
-    const Mode next = mode_from_code(m.slam_mode);
-    if (next == Mode::kInvalid) {
-      ++resets_rejected;
-      std::fprintf(stderr, "mbot_slam: MBOT_SYSTEM_RESET with unknown slam_mode %d ignored\n", m.slam_mode);
-      return;
-    }
     std::optional<OccupancyGrid> new_map;
-    if (!m.slam_map_location.empty()) {
+    std::string error;
+    if (!m.slam_map_location.empty() && mode_from_code(m.slam_mode) != Mode::kInvalid) {
       try {
         new_map = load_map_file(m.slam_map_location);
       } catch (const std::exception& e) {
-        ++resets_rejected;
-        std::fprintf(stderr, "mbot_slam: reset refused: %s\n", e.what());
-        return;
+        error = e.what();
       }
     }
-    const SlamRunner::ResetResult r = runner.reset(next, m.retain_pose != 0, new_map ? &*new_map : nullptr,
-                                                   map ? &*map : nullptr, o.relocalize_on_reset);
-    if (!r.accepted) {
-      ++resets_rejected;
-      std::fprintf(stderr, "mbot_slam: reset to %s refused: %s\n", mode_name(next), r.refusal.c_str());
-      return;
-    }
-    if (new_map) {
-      map = std::move(new_map);
-      map_path = m.slam_map_location;
-    }
-    if (r.relocalizing) recorded = false;
-    std::fprintf(stderr, "mbot_slam: mode %s%s\n", mode_name(next), r.relocalizing ? ", relocalizing" : "");
-    last_status = 0;
+    node.on_reset(m, new_map ? &*new_map : nullptr, error);
   });
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  std::fprintf(stderr, "mbot_slam: %s on %s\n", mode_name(runner.slam().mode()), resolve_lcm_url(o.lcm_url).c_str());
-  // A line for the user every 5 s: what SLAM is doing and how well.
-  constexpr int64_t kReportPeriod = 5'000'000;
-  int64_t last_report = now_utime(), updates_at_report = 0, scans_at_report = 0;
+  std::fprintf(stderr, "mbot_slam: %s on %s\n", mode_name(node.slam().mode()), resolve_lcm_url(o.lcm_url).c_str());
   while (!g_stop) {
     bus.handle_timeout(100);
-    const int64_t now = now_utime();
-    if (now - last_report >= kReportPeriod) {
-      const SlamSystem& s = runner.slam();
-      const SlamCounters& c = s.counters();
-      const double secs = static_cast<double>(now - last_report) * 1e-6;
-      std::fprintf(stderr,
-                   "mbot_slam: %s | %.1f scans/s in, %.1f updates/s | %zu particles | quality %.2f | pose (%.3f, %.3f, "
-                   "%.3f) | dropped: %lld no pose, %lld clock\n",
-                   mode_name(s.mode()), static_cast<double>(c.scans - scans_at_report) / secs,
-                   static_cast<double>(c.updates - updates_at_report) / secs, s.particles().size(), s.last_quality(),
-                   s.pose().pose.x, s.pose().pose.y, s.pose().pose.theta, static_cast<long long>(c.skipped_no_pose),
-                   static_cast<long long>(c.clock_rejected));
-      last_report = now;
-      updates_at_report = c.updates;
-      scans_at_report = c.scans;
+    node.tick(now_utime());
+    SlamNodeOutput out = node.take_output();
+    for (const auto& p : out.poses) bus.publish(channels::kSlamPose, p);
+    for (const auto& p : out.particles) bus.publish(channels::kSlamParticles, p);
+    if (out.status) bus.publish(channels::kSlamStatus, *out.status);
+    if (out.map) bus.publish(channels::kSlamMap, *out.map);
+    for (const std::string& line : out.log) std::fprintf(stderr, "mbot_slam: %s\n", line.c_str());
+    if (out.relocalized) {
+      write_relocalization(o.relocalization_file.empty() ? "relocalized_pose.txt" : o.relocalization_file, *out.relocalized);
     }
-    if (now - last_status >= 1'000'000) {
-      last_status = now;
-      mbot_lcm_msgs::slam_status_t st;
-      st.utime = now;
-      st.slam_mode = static_cast<int32_t>(runner.slam().mode());
-      st.map_path = map_path;
-      // slam_status_t has no counter fields: once stamps were rejected as clock jumps (or a new
-      // time base reset the buffers), map_path carries a note after the path.
-      const SlamCounters& c = runner.slam().counters();
-      if (c.clock_rejected > 0 || c.clock_resets > 0) {
-        st.map_path += " [clock_rejected=" + std::to_string(c.clock_rejected) +
-                       " clock_resets=" + std::to_string(c.clock_resets) + "]";
-      }
-      bus.publish(channels::kSlamStatus, st);
-    }
-    if (!o.state_dir.empty() && now - last_checkpoint >= static_cast<int64_t>(o.checkpoint_period * 1e6) &&
-        runner.slam().started() &&
-        (runner.slam().mode() == Mode::kFullSlam || runner.slam().mode() == Mode::kLocalizationOnly)) {
-      last_checkpoint = now;
+    if (out.checkpoint_due) {
       try {
-        const SlamSystem& s = runner.slam();
+        const SlamSystem& s = node.slam();
         save_checkpoint(o.state_dir, {s.pose(), s.odometry_at_pose().pose, s.map()});
       } catch (const std::exception& e) {
         std::fprintf(stderr, "mbot_slam: checkpoint failed: %s\n", e.what());
       }
     }
-    if (now - last_map >= map_period && runner.slam().mode() != Mode::kIdle) {
-      last_map = now;
-      const auto msg = to_lcm(runner.slam().map(), now);
-      bus.publish(channels::kSlamMap, msg);
-    }
   }
   if (!o.save_map.empty()) {
-    save_map_file(o.save_map, crop_to_observed(runner.slam().map(), 4));
+    save_map_file(o.save_map, crop_to_observed(node.slam().map(), 4));
     std::fprintf(stderr, "mbot_slam: saved the map to %s\n", o.save_map.c_str());
   } else {
     std::fprintf(stderr, "mbot_slam: map not saved (--save-map FILE saves it on exit)\n");

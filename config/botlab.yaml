@@ -178,6 +178,13 @@ motion:
     max_scan_age_s: 0.5           # s, older scans are stale
     stale_scan_stops: false       # stale or missing scan: pass the command (reported) or stop
     max_arc_angle_deg: 180        # deg along a turning arc
+    # Close points of recent scans, kept in the odometry frame, stand in for what enters the
+    # lidar's blind ring (src/motion/blind_ring_memory.hpp).
+    blind_ring:
+      enabled: true
+      blind_range: 0.15           # m, the lidar's minimum range
+      remember_within: 0.4        # m from the lidar
+      keep_s: 3                   # s
   # Stuck detection (src/motion/stuck_detector.hpp): odometry moves, gyro and LIDAR do not.
   stuck:
     enabled: true

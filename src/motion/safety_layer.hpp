@@ -17,7 +17,9 @@
 // A disc does not sweep anything new when it turns in place, so rotation in place is always
 // allowed. The lidar does not see closer than its minimum range; stop_margin should keep the
 // stop zone outside that blind ring (0.15 m from the lidar on the MBot: 4.75 cm beyond a
-// 0.1025 m footprint). A stale scan (older than max_scan_age_s) or none at all: the command
+// 0.1025 m footprint), and what enters the ring anyway (approached at an angle, or passed close
+// by) comes from BlindRingMemory: mbot_motion_controller checks the scan's points plus the
+// remembered ones inside the ring. A stale scan (older than max_scan_age_s) or none at all: the command
 // passes unchanged (stale_scan_stops = false, reported) or the forward speed is 0.
 #include <cstdint>
 #include <optional>
@@ -27,6 +29,7 @@
 
 #include "common/occupancy_grid.hpp"
 #include "common/pose2d.hpp"
+#include "motion/blind_ring_memory.hpp"
 #include "motion/carrot_controller.hpp"
 
 namespace botlab::motion {
@@ -41,6 +44,7 @@ struct SafetyParams {
   double max_scan_age_s = 0.5;     // s, older scans are stale
   bool stale_scan_stops = false;   // stale or missing scan: false = pass the command (reported), true = stop
   double max_arc_angle_deg = 180.0;  // how far along a turning arc points count (deg)
+  BlindRingParams blind_ring;        // remembered points inside the lidar's blind ring (the process adds them)
 
   template <class V>
   void visit(V& v) {
@@ -53,6 +57,7 @@ struct SafetyParams {
     v("max_scan_age_s", max_scan_age_s, "s; a scan older than this is stale");
     v("stale_scan_stops", stale_scan_stops, "a stale or missing scan stops forward motion (else passes, reported)");
     v("max_arc_angle_deg", max_arc_angle_deg, "deg; points farther along a turning arc are ignored");
+    v.section("blind_ring", blind_ring);
   }
 };
 

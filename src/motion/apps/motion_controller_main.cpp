@@ -54,7 +54,11 @@ int main(int argc, char** argv) {
     const RobotModel& robot = default_robot_model();
     const motion::SafetyLayer safety(params.safety, robot.footprint_radius);
     motion::StuckDetector stuck(params.stuck);
-    std::vector<Point2> scan;
+    motion::BlindRingMemory blind_ring(params.safety.blind_ring, robot.lidar_mount);
+    Pose2D odometry;
+    bool have_odometry = false;
+    int64_t blind_points_used = 0;
+    std::vector<Point2> scan, checked;
     bool have_scan = false;
     int64_t scan_utime = 0, scans = 0;
     int64_t stop_ticks = 0, slow_ticks = 0, stale_ticks = 0, stuck_ticks = 0;
@@ -63,6 +67,7 @@ int main(int argc, char** argv) {
       scan = motion::scan_points(msg, robot.lidar_mount);
       // The scan's own stamp when it is plausible (host clock), else its arrival.
       scan_utime = (msg.utime <= now && now - msg.utime < 2'000'000) ? msg.utime : now;
+      if (have_odometry) blind_ring.add_scan(scan, odometry, now);
       have_scan = true;
       ++scans;
       if (stuck.on_scan(scan, now)) {
@@ -84,6 +89,8 @@ int main(int argc, char** argv) {
     bus.subscribe<mbot_lcm_msgs::pose2D_t>(channels::kOdometry, [&](const mbot_lcm_msgs::pose2D_t& p) {
       node.on_odometry(p, now_utime());
       stuck.on_odometry(Pose2D{p.x, p.y, p.theta}, now_utime());
+      odometry = Pose2D{p.x, p.y, p.theta};
+      have_odometry = true;
     });
     bus.subscribe<mbot_lcm_msgs::timestamp_t>(channels::kTimesync, [&](const mbot_lcm_msgs::timestamp_t& t) {
       node.on_timesync(t, now_utime());
@@ -107,8 +114,15 @@ int main(int argc, char** argv) {
             cmd->wz = 0.0f;
           } else {
             const double age = static_cast<double>(now - scan_utime) * 1e-6;
+            // The current scan plus what it cannot see: remembered points inside the blind ring.
+            checked = scan;
+            if (have_odometry) {
+              const std::vector<Point2> blind = blind_ring.blind_points(odometry, now);
+              checked.insert(checked.end(), blind.begin(), blind.end());
+              blind_points_used += blind.empty() ? 0 : 1;
+            }
             const motion::SafetyResult r =
-                safety.limit(motion::VelocityCommand{cmd->vx, cmd->wz}, have_scan ? &scan : nullptr, age);
+                safety.limit(motion::VelocityCommand{cmd->vx, cmd->wz}, have_scan ? &checked : nullptr, age);
             if (r.zone == motion::SafetyZone::kStop) {
               if (stop_ticks++ % 50 == 0) spdlog::warn("safety stop: obstacle {:.3f} m ahead ({} stop ticks)", r.gap, stop_ticks);
             } else if (r.zone == motion::SafetyZone::kSlowdown && r.limited) {
@@ -152,9 +166,9 @@ int main(int argc, char** argv) {
     }
     spdlog::info("mbot_motion_controller: {} paths accepted, {} rejected, {} undecodable messages",
                  node.paths_accepted(), node.rejected_paths(), bus.total_decode_failures());
-    spdlog::info("mbot_motion_controller: {} scans; safety: {} stop, {} slow-down, {} stale ticks; stuck: {} detections, "
-                 "{} ticks held",
-                 scans, stop_ticks, slow_ticks, stale_ticks, stuck.detections(), stuck_ticks);
+    spdlog::info("mbot_motion_controller: {} scans; safety: {} stop, {} slow-down, {} stale ticks, {} ticks with "
+                 "remembered points in the lidar's blind ring; stuck: {} detections, {} ticks held",
+                 scans, stop_ticks, slow_ticks, stale_ticks, blind_points_used, stuck.detections(), stuck_ticks);
   } catch (const std::exception& e) {
     spdlog::error("mbot_motion_controller: {}", e.what());
     return 1;

@@ -7,6 +7,7 @@
 // start cell through free cells. A reachable cell counts as explored when the SLAM map at its
 // centre is free (log-odds < 0); "observed" also counts cells the SLAM map marks occupied (a wall
 // drawn a little thick). The share that is checked against the target is the explored one.
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -71,8 +72,14 @@ struct RunSummary {
   int64_t reloc_completed_us = -1;   // first EXPLORATION_STATUS in COMPLETED after the teleport
   bool teleported() const { return teleported_us >= 0; }
   /// Whether SLAM was relocalizing at `utime`: from the teleport until the drive home started.
+  /// The window opens just after the last TRUE_POSE before the teleport: between it and the next
+  /// one the truth is interpolated across the jump, so a SLAM pose stamped there would be judged
+  /// against a place the robot never was (seen: 1.17 m "SLAM error" in a run whose SLAM was 10 cm
+  /// off at worst).
   bool relocalizing_at(int64_t utime) const {
-    return teleported() && utime >= teleported_us && (reloc_returning_us < 0 || utime < reloc_returning_us);
+    if (!teleported()) return false;
+    const int64_t from = true_before_teleport ? std::min(true_before_teleport->utime + 1, teleported_us) : teleported_us;
+    return utime >= from && (reloc_returning_us < 0 || utime < reloc_returning_us);
   }
 
   bool completed() const { return completed_us >= 0; }

@@ -234,7 +234,8 @@ TEST(RunSummary, RecordsTheTeleportAndTheRelocalizationWindow) {
   EXPECT_EQ(s.completed_us, 200);  // exploring's COMPLETED
   EXPECT_EQ(s.reloc_returning_us, 600);
   EXPECT_EQ(s.reloc_completed_us, 700);
-  EXPECT_FALSE(s.relocalizing_at(399));
+  EXPECT_FALSE(s.relocalizing_at(300));  // the last truth before the teleport
+  EXPECT_TRUE(s.relocalizing_at(301)) << "between it and the teleport the truth is interpolated across the jump";
   EXPECT_TRUE(s.relocalizing_at(400));
   EXPECT_TRUE(s.relocalizing_at(599));
   EXPECT_FALSE(s.relocalizing_at(600));

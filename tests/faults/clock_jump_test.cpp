@@ -24,17 +24,6 @@ constexpr int64_t kMax = std::numeric_limits<int64_t>::max();
 
 SlamParams small_params() { return testing::world_slam_params(0.05, 60); }
 
-mbot_lcm_msgs::lidar_t lidar_message(const LaserScan& s, int64_t shift) {
-  mbot_lcm_msgs::lidar_t m{};
-  m.utime = s.utime + shift;
-  m.num_ranges = static_cast<int32_t>(s.ranges.size());
-  m.ranges = s.ranges;
-  m.thetas = s.thetas;
-  for (int64_t t : s.times) m.times.push_back(t + shift);
-  m.intensities.assign(s.ranges.size(), 0.0f);
-  return m;
-}
-
 struct Fault {
   enum Kind { kNone, kOdometry, kLidar, kShiftAll } kind = kNone;
   int64_t stamp_offset = 0;  // from the message it is injected after; for kShiftAll, the shift
@@ -64,14 +53,14 @@ RunResult run(const Fault& fault) {
       runner.on_odometry(to_lcm(log.odometry[oi].pose, log.odometry[oi].utime + shift), log.odometry[oi].utime);
       ++oi;
     }
-    runner.on_lidar(lidar_message(scan, shift), scan.end_time());
+    runner.on_lidar(testing::to_lidar(scan, shift), scan.end_time());
     if (k == 15) {
       const int64_t base = scan.end_time();
       const auto far = [&](int64_t offset) { return offset > kMax - base ? kMax : base + offset; };
       if (fault.kind == Fault::kOdometry) runner.on_odometry(to_lcm(log.odometry[oi].pose, far(fault.stamp_offset)), base);
       if (fault.kind == Fault::kLidar) {
         const LaserScan& next = log.scans[k + 1];
-        mbot_lcm_msgs::lidar_t m = lidar_message(next, 0);
+        mbot_lcm_msgs::lidar_t m = testing::to_lidar(next, 0);
         const int64_t end = far(fault.stamp_offset);
         m.utime = end - (next.end_time() - next.utime);
         for (size_t i = 0; i < m.times.size(); ++i) m.times[i] = end - (next.end_time() - next.times[i]);

@@ -10,17 +10,7 @@ namespace botlab::slam {
 namespace {
 
 constexpr double kCell = 0.05;
-
-mbot_lcm_msgs::lidar_t to_lidar(const LaserScan& s) {
-  mbot_lcm_msgs::lidar_t m;
-  m.utime = s.utime;
-  m.num_ranges = static_cast<int32_t>(s.ranges.size());
-  m.ranges = s.ranges;
-  m.thetas = s.thetas;
-  m.times = s.times;
-  m.intensities.assign(s.ranges.size(), 0.0f);
-  return m;
-}
+using testing::to_lidar;
 
 /// Feeds the first `seconds` of the log (each scan after the odometry up to 20 ms past its end),
 /// ticking the node at each scan's time; returns every output gathered.

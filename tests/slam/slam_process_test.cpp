@@ -26,17 +26,6 @@
 namespace botlab::slam::testing {
 namespace {
 
-mbot_lcm_msgs::lidar_t to_msg(const LaserScan& s) {
-  mbot_lcm_msgs::lidar_t m;
-  m.utime = s.utime;
-  m.num_ranges = static_cast<int32_t>(s.ranges.size());
-  m.ranges = s.ranges;
-  m.thetas = s.thetas;
-  m.times = s.times;
-  m.intensities.assign(s.ranges.size(), 0.0f);
-  return m;
-}
-
 // A synthetic log in the given world; `mutate` may damage it.
 std::string write_log(const std::string& name, bool odometry, bool lidar, bool damage = false) {
   const OccupancyGrid world = make_world(0.05);
@@ -60,7 +49,7 @@ std::string write_log(const std::string& name, bool odometry, bool lidar, bool d
       ++oi;
     }
     if (!lidar) continue;
-    auto msg = to_msg(scan);
+    auto msg = to_lidar(scan);
     if (damage && ++k % 5 == 0) {
       for (size_t i = 0; i < msg.ranges.size(); i += 3) msg.ranges[i] = std::numeric_limits<float>::quiet_NaN();
       for (size_t i = 1; i < msg.ranges.size(); i += 7) msg.ranges[i] = -3.0f;
@@ -174,7 +163,7 @@ TEST(MbotSlamLive, PublishesAndObeysSystemReset) {
       bus.publish(channels::kOdometry, to_lcm(log.odometry[oi].pose, log.odometry[oi].utime));
       ++oi;
     }
-    bus.publish(channels::kLidar, to_msg(scan));
+    bus.publish(channels::kLidar, to_lidar(scan));
     bus.handle_timeout(5);
   }
   EXPECT_TRUE(wait_for([&] { bus.handle_timeout(10); return poses > 10 && maps > 0; }, 10.0))

@@ -131,4 +131,15 @@ bool blank(const OccupancyGrid& map) {
   return std::all_of(map.cells().begin(), map.cells().end(), [](int8_t c) { return c == 0; });
 }
 
+mbot_lcm_msgs::lidar_t to_lidar(const LaserScan& s, int64_t shift) {
+  mbot_lcm_msgs::lidar_t m;
+  m.utime = s.utime + shift;
+  m.num_ranges = static_cast<int32_t>(s.ranges.size());
+  m.ranges = s.ranges;
+  m.thetas = s.thetas;
+  for (int64_t t : s.times) m.times.push_back(t + shift);
+  m.intensities.assign(s.ranges.size(), 0.0f);
+  return m;
+}
+
 }  // namespace botlab::slam::testing

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <mbot_lcm_msgs/lidar_t.hpp>
+
 #include "common/occupancy_grid.hpp"
 #include "common/pose2d.hpp"
 #include "slam/laser_scan.hpp"
@@ -50,6 +52,9 @@ Pose2D truth_at(const SyntheticLog& log, int64_t t);
 /// 20 ms past its end, as a live process receives them. `odometry`: the index of the next
 /// odometry message, kept between calls. Returns how many scans produced a pose.
 int feed(SlamSystem& slam, const SyntheticLog& log, int64_t from_us, int64_t to_us, size_t& odometry);
+
+/// The scan as the LIDAR message that carries it, its stamps moved by `shift` µs.
+mbot_lcm_msgs::lidar_t to_lidar(const LaserScan& scan, int64_t shift = 0);
 
 /// No cell of the map is known.
 bool blank(const OccupancyGrid& map);

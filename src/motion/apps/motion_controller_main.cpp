@@ -115,14 +115,15 @@ int main(int argc, char** argv) {
           } else {
             const double age = static_cast<double>(now - scan_utime) * 1e-6;
             // The current scan plus what it cannot see: remembered points inside the blind ring.
-            checked = scan;
-            if (have_odometry) {
-              const std::vector<Point2> blind = blind_ring.blind_points(odometry, now);
+            const std::vector<Point2>* points = have_scan ? &scan : nullptr;
+            const std::vector<Point2> blind = have_odometry ? blind_ring.blind_points(odometry, now) : std::vector<Point2>{};
+            if (points != nullptr && !blind.empty()) {
+              checked = scan;
               checked.insert(checked.end(), blind.begin(), blind.end());
-              blind_points_used += blind.empty() ? 0 : 1;
+              points = &checked;
+              ++blind_points_used;
             }
-            const motion::SafetyResult r =
-                safety.limit(motion::VelocityCommand{cmd->vx, cmd->wz}, have_scan ? &checked : nullptr, age);
+            const motion::SafetyResult r = safety.limit(motion::VelocityCommand{cmd->vx, cmd->wz}, points, age);
             if (r.zone == motion::SafetyZone::kStop) {
               if (stop_ticks++ % 50 == 0) spdlog::warn("safety stop: obstacle {:.3f} m ahead ({} stop ticks)", r.gap, stop_ticks);
             } else if (r.zone == motion::SafetyZone::kSlowdown && r.limited) {

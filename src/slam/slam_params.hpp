@@ -154,8 +154,8 @@ struct RelocalizationParams {
 
 /// Correlative scan matching in full SLAM (ScanMatcher), on by default; measured on the simulator's
 /// logs (the speed run, the maze explorer and logs/drive_maze*: 2-4x smaller pose error than the
-/// filter on odometry alone) and off in the CARMEN profile (the Intel log's relation error grows
-/// from 0.04 to 0.3 m with it). `odometry`: the scan is matched against the map from the
+/// filter on odometry alone) and on the CARMEN logs (Intel relation error 0.042 -> 0.019 m,
+/// drifting-odometry logs 0.38 / 0.77 -> 0.14 / 0.13 m). `odometry`: the scan is matched against the map from the
 /// odometry-predicted pose; a good match is the proposal: every particle is redrawn around the
 /// matched pose with draw_sigma_xy / draw_sigma_theta, then weighted by the sensor model as usual.
 /// No match (too little of the scan fits) falls back to the odometry action model. A degenerate

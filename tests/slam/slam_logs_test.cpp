@@ -103,8 +103,9 @@ TEST(RealData, IntelFullSlamRelationError) {
   const auto j = replay_and_eval("intel", lcm, "--num-particles 500 --config " + kRepo + "/config/sensors/carmen.yaml",
                                  "--log " + lcm + " --relations " + d + "intel.relations --map " + temp_dir("intel") + "/map.map");
   EXPECT_EQ(j["relation_error"]["used"].get<int>(), 90);
-  // GMapping scores 0.036 m, raw odometry 3.31 m on these 90 relations.
-  EXPECT_LT(j["relation_error"]["translation_m"]["mean"].get<double>(), 0.08);
+  // GMapping scores 0.036 m, Kuemmerle's graph SLAM 0.031 m, raw odometry 3.31 m on these 90
+  // relations; measured 0.0185-0.0186 m over filter seeds 1-3 (0.042 m without scan matching).
+  EXPECT_LT(j["relation_error"]["translation_m"]["mean"].get<double>(), 0.03);
   EXPECT_GT(j["odometry_relation_error"]["translation_m"]["mean"].get<double>(), 1.0);
 }
 
@@ -114,8 +115,24 @@ TEST(RealData, MitCsailFullSlam) {
   ASSERT_EQ(run_command(kBin + "/carmen2lcm " + d + "mit-csail.clf.gz " + lcm + " --truth " + d + "csail.corrected.log.gz").status, 0);
   const auto j = replay_and_eval("csail", lcm, "--num-particles 500 --config " + kRepo + "/config/sensors/carmen.yaml",
                                  "--log " + lcm + " --map " + temp_dir("csail") + "/map.map");
-  EXPECT_LT(j["pose_error"]["translation_m"]["rms"].get<double>(), 1.5);
-  EXPECT_LT(j["pose_error"]["translation_m"]["rms"].get<double>(), j["odometry_pose_error"]["translation_m"]["rms"].get<double>() / 5);
+  // Measured 0.099-0.125 m over filter seeds 1-3 (0.27 m without scan matching; odometry 8.7 m).
+  EXPECT_LT(j["pose_error"]["translation_m"]["rms"].get<double>(), 0.25);
+  EXPECT_LT(j["pose_error"]["translation_m"]["rms"].get<double>(), j["odometry_pose_error"]["translation_m"]["rms"].get<double>() / 20);
+}
+
+// The corrected Intel log with odometry that drifts (5 % translation noise, 2 % scale bias,
+// 2.5 deg/m heading noise, 0.25 deg/m bias): SLAM must take out the drift, not follow it.
+TEST(RealData, IntelWithDriftingOdometry) {
+  const std::string lcm = temp_dir("intel_drift.lcm");
+  const std::string d = kData + "/carmen/";
+  ASSERT_EQ(run_command(kBin + "/carmen_drift " + d + "intel-corrected.log.gz " + lcm + " --seed 2").status, 0);
+  const auto j = replay_and_eval("intel_drift", lcm, "--num-particles 500 --config " + kRepo + "/config/sensors/carmen.yaml",
+                                 "--align ls --log " + lcm);
+  // Measured 0.061-0.143 m over noise seeds 1-3 x filter seeds 1-3 (odometry 6-8 m; 0.38 m for
+  // noise seed 1 without scan matching).
+  EXPECT_LT(j["pose_error"]["translation_m"]["rms"].get<double>(), 0.25);
+  EXPECT_LT(j["pose_error"]["rotation_deg"]["rms"].get<double>(), 2.0);
+  EXPECT_GT(j["odometry_pose_error"]["translation_m"]["rms"].get<double>(), 2.0);
 }
 
 }  // namespace

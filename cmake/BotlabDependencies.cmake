@@ -7,6 +7,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(Ceres REQUIRED)  # the pose graph (slam/pose_graph.cpp)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn)
 
 # LCM ships no CMake config on Debian and its pkg-config file needs glib's -dev packages.

@@ -298,6 +298,26 @@ slam:
     draw_sigma_theta: 0.002
     proposal_sigma_xy: 0.01
     proposal_sigma_theta: 0.005
+  # Pose graph with loop closure (slam/loop_closure.hpp); off: measured worse on the MBot logs.
+  pose_graph:
+    enabled: false
+    chain_submap_nodes: 10
+    chain_window_xy: 0.1
+    chain_window_theta: 0.05
+    chain_sigma_xy: 0.01
+    chain_sigma_theta: 0.005
+    loop_every: 5
+    loop_search_radius: 3
+    loop_min_path: 10
+    loop_submap_nodes: 10
+    loop_candidates: 2
+    loop_window_xy: 0.5
+    loop_window_theta: 0.15
+    loop_min_score: 0.55
+    loop_sigma_xy: 0.03
+    loop_sigma_theta: 0.01
+    huber_scale: 1
+    rerender_shift: 0.01
   lidar_offset_x: 0
   lidar_offset_y: 0
   lidar_offset_yaw: 0

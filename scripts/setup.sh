@@ -24,7 +24,7 @@ done
 PACKAGES=(
   build-essential cmake ninja-build pkg-config python3
   liblcm-dev liblcm-bin
-  libeigen3-dev libopencv-dev liburdfdom-dev
+  libeigen3-dev libopencv-dev liburdfdom-dev libceres-dev
   libgtest-dev libbenchmark-dev
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   shellcheck

@@ -2,7 +2,9 @@
 botlab_library(botlab_slam
   SOURCES laser_scan.cpp mapping.cpp action_model.cpp obstacle_distance.cpp sensor_model.cpp
           particle_filter.cpp slam_system.cpp slam_runner.cpp slam_node.cpp evaluation.cpp checkpoint.cpp scan_matcher.cpp
-  PUBLIC_DEPS botlab_common)
+          pose_graph.cpp loop_closure.cpp
+  PUBLIC_DEPS botlab_common
+  PRIVATE_DEPS Ceres::ceres)
 
 botlab_executable(mbot_slam SOURCES apps/mbot_slam_main.cpp DEPS botlab_slam botlab_viz nlohmann_json::nlohmann_json)
 botlab_executable(slam_reset SOURCES apps/slam_reset_main.cpp DEPS botlab_common)

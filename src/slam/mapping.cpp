@@ -53,10 +53,14 @@ OccupancyGrid Mapper::make_grid(const MappingParams& p) {
 void Mapper::update(OccupancyGrid& grid, const LaserScan& scan, const StampedPose& prev, const StampedPose& cur) {
   adjust_scan(scan, prev, cur, lidar_, params_.min_laser_distance, params_.max_laser_distance,
               params_.clear_beyond_max, 1, rays_);
+  add_rays(grid, rays_);
+}
+
+void Mapper::add_rays(OccupancyGrid& grid, const std::vector<AdjustedRay>& rays) {
   grew_ = false;
-  if (!rays_.empty()) {
-    double x0 = rays_.front().origin.x, x1 = x0, y0 = rays_.front().origin.y, y1 = y0;
-    for (const AdjustedRay& r : rays_) {
+  if (!rays.empty()) {
+    double x0 = rays.front().origin.x, x1 = x0, y0 = rays.front().origin.y, y1 = y0;
+    for (const AdjustedRay& r : rays) {
       x0 = std::min({x0, r.origin.x, r.end.x});
       x1 = std::max({x1, r.origin.x, r.end.x});
       y0 = std::min({y0, r.origin.y, r.end.y});
@@ -76,7 +80,7 @@ void Mapper::update(OccupancyGrid& grid, const LaserScan& scan, const StampedPos
       if (!grew_) ++clipped_scans_;
     }
   }
-  integrate(grid, rays_);
+  integrate(grid, rays);
 }
 
 void Mapper::integrate(OccupancyGrid& grid, const std::vector<AdjustedRay>& rays) {

@@ -27,8 +27,12 @@ class Mapper {
 
   /// Integrates one scan observed while the robot moved from `prev` to `cur`.
   void update(OccupancyGrid& grid, const LaserScan& scan, const StampedPose& prev, const StampedPose& cur);
-  /// Integrates rays already in world coordinates.
+  /// Integrates rays already in world coordinates (no growth).
   void integrate(OccupancyGrid& grid, const std::vector<AdjustedRay>& rays);
+  /// Grows the grid to hold the rays (as update() does), then integrates them.
+  void add_rays(OccupancyGrid& grid, const std::vector<AdjustedRay>& rays);
+  /// The last update()'s rays in the world.
+  const std::vector<AdjustedRay>& rays() const { return rays_; }
 
   const CellBox& changed() const { return changed_; }
   /// True if the last update() grew the grid (cells and origin moved: changed() is meaningless).

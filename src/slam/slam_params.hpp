@@ -204,6 +204,57 @@ struct ScanMatchParams {
   }
 };
 
+/// Global consistency in full SLAM (ScanGraph): every scan the filter updates on is a node of a
+/// pose graph. Consecutive nodes are tied by matching the scan against a submap of the nodes just
+/// before it (not against the whole map, which already holds the loop's error once the robot is
+/// back); every `loop_every` nodes the scan is matched against the submaps of older nodes within
+/// `loop_search_radius` that are at least `loop_min_path` of travel behind. A good match is a loop
+/// closure; Ceres then optimises the graph (Huber loss on the closures) and, when a node moved by
+/// more than `rerender_shift`, the map is drawn anew from every scan at its optimised pose and the
+/// particles follow the newest node.
+struct PoseGraphParams {
+  bool enabled = false;
+  int chain_submap_nodes = 10;      // nodes before a scan whose points form its chain submap (3: csail worse)
+  double chain_window_xy = 0.1;     // m
+  double chain_window_theta = 0.05;  // rad
+  double chain_sigma_xy = 0.01;     // m, standard deviation of a chain edge
+  double chain_sigma_theta = 0.005;  // rad
+  int loop_every = 5;               // nodes between loop-closure searches
+  double loop_search_radius = 3.0;  // m
+  double loop_min_path = 10.0;      // m of travel between the two nodes of a closure
+  int loop_submap_nodes = 10;       // nodes on each side of the old node in its submap
+  int loop_candidates = 2;          // old nodes tried per search (nearest first, far apart in the path)
+  double loop_window_xy = 0.5;      // m
+  double loop_window_theta = 0.15;  // rad
+  double loop_min_score = 0.55;     // mean likelihood (0..1) of a closure
+  double loop_sigma_xy = 0.03;      // m
+  double loop_sigma_theta = 0.01;   // rad
+  double huber_scale = 1.0;         // whitened residual beyond which a closure counts linearly
+  double rerender_shift = 0.01;     // m; the map is drawn anew when a node moved more
+
+  template <class V>
+  void visit(V& v) {
+    v("enabled", enabled, "full SLAM: pose graph with loop closure (scan graph)");
+    v("chain_submap_nodes", chain_submap_nodes, "nodes before a scan that form its chain submap");
+    v("chain_window_xy", chain_window_xy, "chain match search half-width (m)");
+    v("chain_window_theta", chain_window_theta, "chain match search half-width in heading (rad)");
+    v("chain_sigma_xy", chain_sigma_xy, "position std dev of a chain edge (m)");
+    v("chain_sigma_theta", chain_sigma_theta, "heading std dev of a chain edge (rad)");
+    v("loop_every", loop_every, "nodes between loop-closure searches");
+    v("loop_search_radius", loop_search_radius, "old nodes this close are loop candidates (m)");
+    v("loop_min_path", loop_min_path, "least travel between the nodes of a loop closure (m)");
+    v("loop_submap_nodes", loop_submap_nodes, "nodes on each side of the old node in its submap");
+    v("loop_candidates", loop_candidates, "old nodes tried per search");
+    v("loop_window_xy", loop_window_xy, "loop match search half-width (m)");
+    v("loop_window_theta", loop_window_theta, "loop match search half-width in heading (rad)");
+    v("loop_min_score", loop_min_score, "least mean likelihood (0..1) of a loop closure");
+    v("loop_sigma_xy", loop_sigma_xy, "position std dev of a loop edge (m)");
+    v("loop_sigma_theta", loop_sigma_theta, "heading std dev of a loop edge (rad)");
+    v("huber_scale", huber_scale, "whitened residual beyond which a loop edge counts linearly");
+    v("rerender_shift", rerender_shift, "the map is drawn anew when optimisation moved a node more than this (m)");
+  }
+};
+
 struct SlamParams {
   MappingParams mapping;
   ActionModelParams action;
@@ -211,6 +262,7 @@ struct SlamParams {
   ParticleFilterParams filter;
   RelocalizationParams relocalization;
   ScanMatchParams scan_match;
+  PoseGraphParams pose_graph;
   double lidar_offset_x = 0.0;  // lidar frame in the robot frame (urdf: at the centre)
   double lidar_offset_y = 0.0;
   double lidar_offset_yaw = 0.0;
@@ -229,6 +281,7 @@ struct SlamParams {
     v.section("relocalization", relocalization);
     v.section("plausible", plausible);
     v.section("scan_match", scan_match);
+    v.section("pose_graph", pose_graph);
     v("lidar_offset_x", lidar_offset_x, "lidar x in the robot frame (m)");
     v("lidar_offset_y", lidar_offset_y, "lidar y in the robot frame (m)");
     v("lidar_offset_yaw", lidar_offset_yaw, "lidar yaw in the robot frame (rad)");

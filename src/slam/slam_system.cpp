@@ -107,6 +107,11 @@ SlamSystem::SlamSystem(const SlamParams& params, Mode mode)
                                  params.scan_match.levels, params.scan_match.sigma, params.scan_match.min_score,
                                  params.scan_match.refine_iterations, params.scan_match.min_information_ratio,
                                  params.scan_match.jump_margin}),
+      graph_(params.pose_graph,
+             ScanMatcherConfig{params.scan_match.window_xy, params.scan_match.window_theta, 0.0, params.scan_match.levels,
+                               params.scan_match.sigma, params.scan_match.min_score, params.scan_match.refine_iterations,
+                               params.scan_match.min_information_ratio, 0.0},
+             params.mapping.meters_per_cell, params.sensor.search_range),
       odometry_gate_(params.max_clock_jump, params.clock_jump_confirmations),
       external_gate_(params.max_clock_jump, params.clock_jump_confirmations),
       scan_gate_(params.max_clock_jump, params.clock_jump_confirmations) {
@@ -139,6 +144,8 @@ void SlamSystem::reset(Mode mode, bool retain_pose) {
     map_fixed_ = false;
     map_ = Mapper::make_grid(params_.mapping);
     map_new_ = true;
+    graph_.clear();
+    graph_owns_map_ = true;
     set_fields();
   }
 }
@@ -148,6 +155,8 @@ void SlamSystem::set_map(const OccupancyGrid& map) {
   map_ = map;
   map_fixed_ = true;
   map_new_ = false;
+  graph_.clear();
+  graph_owns_map_ = false;  // the graph has none of the given map's scans
   set_fields();
 }
 
@@ -324,13 +333,22 @@ bool SlamSystem::process_scan(const LaserScan& scan) {
     } else {
       const StampedPose prev{prev_odom.utime, compose(initial_pose_, relative(cur_odom.pose, prev_odom.pose))};
       map_scan(scan, prev, pose_);
+      if (graph_on()) add_graph_node();
     }
     prev_odom_ = cur_odom;
     return true;
   }
   const StampedPose prev_pose = pose_;
+  const int64_t updates_before = counters_.filter_updates;
   run_filter(scan, prev_odom_, cur_odom);
   map_scan(scan, prev_pose, pose_);
+  if (graph_on()) {
+    if (counters_.filter_updates > updates_before) {
+      add_graph_node();
+    } else {
+      graph_.add_rays(mapper_.rays());
+    }
+  }
   prev_odom_ = cur_odom;
   last_scan_time_ = t;
   ++counters_.updates;
@@ -453,6 +471,40 @@ void SlamSystem::match_odometry(const Pose2D& odom_ref, const Pose2D& odom_cur) 
     ++counters_.scan_matched;
   }
   matched_ = matched;
+}
+
+bool SlamSystem::graph_on() const {
+  return params_.pose_graph.enabled && mode_ == Mode::kFullSlam && graph_owns_map_ && !map_fixed_ && !relocalizing_;
+}
+
+void SlamSystem::add_graph_node() {
+  if (!graph_.add_node(pose_.utime, pose_.pose, mapper_.rays())) return;
+  // The optimised graph moved: the particles and the pose follow the newest node (one rigid
+  // correction), so that the front end continues in the graph's frame, and the map is drawn anew.
+  const Pose2D before = pose_.pose;
+  const Pose2D after = graph_.correction(before);
+  const auto move = [&](Pose2D& p) { p = compose(after, relative(before, p)); };
+  filter_.refine_each(move);
+  move(matched_);
+  move(filter_pose_.pose);
+  pose_.pose = after;
+  graph_.front_end_corrected();
+  redraw_map_from_graph();
+}
+
+void SlamSystem::redraw_map_from_graph() {
+  OccupancyGrid fresh(map_.width(), map_.height(), map_.meters_per_cell(), map_.origin_x(), map_.origin_y(), 0);
+  Mapper drawer(params_.mapping, {params_.lidar_offset_x, params_.lidar_offset_y, params_.lidar_offset_yaw});
+  std::vector<AdjustedRay> rays;
+  const int anchor = params_.mapping.anchor_first_scan
+                         ? std::max(1, params_.sensor.occupied_threshold / std::max(1, params_.mapping.hit_odds) + 1)
+                         : 1;
+  for (size_t k = 0; k < graph_.size(); ++k) {
+    graph_.rays_in_world(k, rays);
+    for (int r = 0; r < (k == 0 ? anchor : 1); ++r) drawer.add_rays(fresh, rays);
+  }
+  map_ = std::move(fresh);
+  set_fields();
 }
 
 void SlamSystem::refine_particles() {

@@ -24,6 +24,7 @@
 #include "slam/laser_scan.hpp"
 #include "slam/mapping.hpp"
 #include "slam/particle_filter.hpp"
+#include "slam/loop_closure.hpp"
 #include "slam/scan_matcher.hpp"
 #include "slam/sensor_model.hpp"
 #include "slam/slam_params.hpp"
@@ -128,6 +129,8 @@ class SlamSystem {
   bool relocalizing() const { return relocalizing_; }
   const RelocalizationResult& relocalization() const { return reloc_; }
   const SlamParams& params() const { return params_; }
+  /// The pose graph (pose_graph.enabled), for reports and pictures.
+  const ScanGraph& scan_graph() const { return graph_; }
   /// The last scan match (scan_match.odometry or .proposal), for diagnostics.
   const ScanMatchResult& last_match() const { return last_match_; }
 
@@ -135,6 +138,11 @@ class SlamSystem {
   /// Matches the prepared scan from the odometry-predicted pose; sets last_match_ and matched_.
   void match_odometry(const Pose2D& odom_ref, const Pose2D& odom_cur);
   void refine_particles();
+  /// pose_graph: the scan just mapped becomes a node; after an optimisation that moved the graph
+  /// the front end follows its newest node and the map is drawn anew.
+  void add_graph_node();
+  bool graph_on() const;
+  void redraw_map_from_graph();
   void start_filter(const Pose2D& pose);
   void run_filter(const LaserScan& scan, const StampedPose& odom_prev, const StampedPose& odom_cur);
   void map_scan(const LaserScan& scan, const StampedPose& prev, const StampedPose& cur);
@@ -155,6 +163,8 @@ class SlamSystem {
   ParticleFilter filter_;
   ScanMatcher matcher_;
   ScanMatchResult last_match_;
+  ScanGraph graph_;
+  bool graph_owns_map_ = true;  // the map was built from the graph's scans (not given)
   bool own_match_field() const;
   void set_fields();  // both likelihood fields from the whole map
   std::vector<Point2> points_;

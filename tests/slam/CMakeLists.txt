@@ -6,6 +6,7 @@ botlab_target_defaults(slam_test_support)
 botlab_add_test(slam_test
   SOURCES mapping_test.cpp action_model_test.cpp sensor_model_test.cpp particle_filter_test.cpp
           slam_system_test.cpp slam_runner_reset_test.cpp slam_node_test.cpp evaluation_test.cpp scan_matcher_test.cpp
+          pose_graph_test.cpp
   DEPS slam_test_support
   LABEL unit)
 

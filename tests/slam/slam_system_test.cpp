@@ -394,3 +394,42 @@ TEST(SlamSystem, RelocalizationConvergesWhileTheRobotStandsStill) {
 
 }  // namespace
 }  // namespace botlab::slam
+
+namespace botlab::slam {
+namespace {
+
+TEST(SlamSystem, FullSlamWithThePoseGraphTracksAndItsMapIsDrawnFromTheGraph) {
+  // pose_graph.enabled: every filter update is a node; the stadium loop driven past its start
+  // closes loops (loop_min_path below one lap), the graph is optimised, and the map is drawn anew
+  // from the nodes' scans. Tracking stays as good as without the graph, the map as complete.
+  const OccupancyGrid world = testing::make_world(kCell);
+  testing::SyntheticOptions o;
+  o.duration = 50.0;  // 1.2 laps of 12.3 m
+  const testing::SyntheticLog log = testing::make_log(world, o);
+  SlamParams with = world_params(), without = world_params();
+  with.filter.num_particles = without.filter.num_particles = 100;
+  with.pose_graph.enabled = true;
+  with.pose_graph.loop_min_path = 8.0;
+  SlamSystem a(without, Mode::kFullSlam), b(with, Mode::kFullSlam);
+  a.set_initial_pose(log.truth.front().pose);
+  b.set_initial_pose(log.truth.front().pose);
+  const Errors ea = run(a, log), eb = run(b, log);
+  const ScanGraphCounters& g = b.scan_graph().counters();
+  EXPECT_EQ(g.nodes, b.counters().filter_updates + 1);  // the first scan is node 0
+  EXPECT_GT(g.loop_closures, 0);
+  EXPECT_GT(g.rerenders, 0);
+  EXPECT_EQ(a.scan_graph().size(), 0u);
+  std::cout << "without graph rms " << ea.rms_xy << " m, with " << eb.rms_xy << " m; " << g.loop_closures
+            << " closures, " << g.rerenders << " redraws; seconds: chain " << g.chain_seconds << ", loops "
+            << g.loop_seconds << ", optimisation " << g.optimise_seconds << "\n";
+  EXPECT_LT(eb.rms_xy, 0.03);
+  EXPECT_LT(eb.rms_xy, 1.5 * ea.rms_xy + 0.005);
+  EXPECT_GE(map_quality(b.map(), world).recall, 0.9);
+  EXPECT_GE(map_quality(b.map(), world).precision, 0.9 * map_quality(a.map(), world).precision);
+  // A new map (reset without the pose) starts a new graph.
+  b.reset(Mode::kFullSlam, false);
+  EXPECT_EQ(b.scan_graph().size(), 0u);
+}
+
+}  // namespace
+}  // namespace botlab::slam

@@ -218,6 +218,8 @@ int run_replay(const Options& o, const SlamParams& params, const std::optional<O
     img.save((out / "map.png").string());
   }
   write_text(out / "trajectory.tum", to_tum(runner.trajectory()));
+  // The pose graph's nodes at their final, optimised poses (what the map was last drawn from).
+  if (slam.scan_graph().size() > 0) write_text(out / "graph_trajectory.tum", to_tum(slam.scan_graph().trajectory()));
   if (!runner.snapshots().empty()) {
     std::ostringstream ps;
     ps << "# utime x y theta weight\n";
@@ -270,6 +272,18 @@ int run_replay(const Options& o, const SlamParams& params, const std::optional<O
               {"clipped_scans", c.clipped_scans}};
   if (params.scan_match.odometry || params.scan_match.proposal) {
     j["scan_match"] = {{"matched", c.scan_matched}, {"degenerate", c.scan_match_degenerate}, {"rejected", c.scan_match_rejected}};
+  }
+  if (params.pose_graph.enabled) {
+    const ScanGraphCounters& g = slam.scan_graph().counters();
+    j["pose_graph"] = {{"nodes", g.nodes},
+                       {"chain_matched", g.chain_matched},
+                       {"chain_unmatched", g.chain_unmatched},
+                       {"loop_searches", g.loop_searches},
+                       {"loop_tries", g.loop_tries},
+                       {"loop_closures", g.loop_closures},
+                       {"optimisations", g.optimisations},
+                       {"redraws", g.rerenders},
+                       {"seconds", {{"chain", g.chain_seconds}, {"loop", g.loop_seconds}, {"optimise", g.optimise_seconds}}}};
   }
   j["channels"] = channel_counts;
   if (o.random_initial_pos) {

@@ -7,7 +7,8 @@
 # mit-csail raw against its corrected log. Prints one line per run and, per log, the worst run.
 # Usage: CARMEN_DIR=/path/to/carmen src/slam/tools/carmen_eval.sh [OUT_DIR] [-- extra mbot_slam args]
 #   env: CONFIG (default config/sensors/carmen.yaml), PARTICLES (500), NOISE_SEEDS ("1 2 3"),
-#        FILTER_SEEDS ("1 2 3"), LOGS ("intel csail intel910 mitcsail"), BIN (build/bin)
+#        FILTER_SEEDS ("1 2 3"), LOGS ("intel csail intel910 mitcsail"), BIN (build/bin),
+#        TRAJECTORY (trajectory.tum, the online poses; graph_trajectory.tum: the pose graph's final nodes)
 # Exit 77 (skipped) when CARMEN_DIR is not set or the data is missing.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)"
@@ -21,6 +22,7 @@ PARTICLES="${PARTICLES:-500}"
 NOISE_SEEDS="${NOISE_SEEDS:-1 2 3}"
 FILTER_SEEDS="${FILTER_SEEDS:-1 2 3}"
 LOGS="${LOGS:-intel csail intel910 mitcsail}"
+TRAJECTORY="${TRAJECTORY:-trajectory.tum}"
 C="${CARMEN_DIR:-}"
 if [ -z "$C" ] || [ ! -f "$C/csail.corrected.log" ]; then
   echo "carmen_eval: set CARMEN_DIR to the directory with the CARMEN logs (csail.corrected.log, ...)" >&2
@@ -36,7 +38,7 @@ run() {  # name lcm noise_seed relations?
     local d="$OUT/$name/n${ns}_f${fs}"
     nice -n 5 "$BIN/mbot_slam" --replay "$lcm" --quiet --output-dir "$d" --num-particles "$PARTICLES" \
       --config "$CONFIG" --filter.seed "$fs" "${EXTRA[@]}"
-    local ev=(--estimate "$d/trajectory.tum" --log "$lcm" --align ls --output-dir "$d")
+    local ev=(--estimate "$d/$TRAJECTORY" --log "$lcm" --align ls --output-dir "$d")
     [ -n "$rel" ] && ev+=(--relations "$rel")
     "$BIN/slam_eval" "${ev[@]}" > "$d/eval.txt"
     python3 - "$d/eval.json" "$name" "$ns" "$fs" >> "$SUMMARY" <<'PY'

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "common/pose2d.hpp"
-#include "sim/rng.hpp"
+#include "common/random.hpp"
 #include "sim/world.hpp"
 
 namespace botlab::sim {

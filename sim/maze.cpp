@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <deque>
 
-#include "sim/rng.hpp"
+#include "common/random.hpp"
 
 namespace botlab::sim {
 

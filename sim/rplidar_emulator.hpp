@@ -14,7 +14,7 @@
 #include "rplidar/decoder.hpp"
 #include "rplidar/protocol.hpp"
 #include "sim/lidar.hpp"
-#include "sim/rng.hpp"
+#include "common/random.hpp"
 #include "sim/world.hpp"
 
 namespace botlab::sim {

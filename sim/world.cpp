@@ -11,7 +11,7 @@
 #include "common/map_file.hpp"
 #include "common/raycast.hpp"
 #include "common/segment.hpp"
-#include "sim/rng.hpp"
+#include "common/random.hpp"
 
 namespace botlab::sim {
 

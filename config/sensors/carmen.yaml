@@ -13,8 +13,8 @@
 #   model only moves the particles when a scan finds no match; measured identical with and
 #   without these values on all four logs, kept so that a log whose matches fail is followed.
 # Measured with src/slam/tools/carmen_eval.sh (500 particles, drifting odometry noise seeds 1-3 x
-# filter seeds 1-3, least-squares aligned): worst / median RMS Intel 0.143 / 0.070 m, csail
-# 0.128 / 0.102 m, mit-csail raw 0.125 / 0.099 m, Intel 910 subset relation error 0.0186 m. With
+# filter seeds 1-3, least-squares aligned): worst / median RMS Intel 0.183 / 0.098 m, csail
+# 0.196 / 0.161 m, mit-csail raw 0.096 / 0.096 m, Intel 910 subset relation error 0.0225 m. With
 # the previous profile (no scan matching): 0.38 m and 0.77 m for seed 1 of Intel and csail.
 # Also measured and not taken: the sensor model's sigma_hit 0.1 and every 2nd ray (worst 0.23,
 # 0.18, 0.49 m).

@@ -1,7 +1,12 @@
+# The one random number generator (common/random.hpp), header-only and free of dependencies: the
+# firmware's plant and the simulator use it as SLAM does.
+add_library(botlab_random INTERFACE)
+target_include_directories(botlab_random INTERFACE ${PROJECT_SOURCE_DIR}/src)
+
 botlab_library(botlab_common
   SOURCES pose2d.cpp time.cpp cli.cpp params.cpp lcm_url.cpp lcm_bus.cpp lcm_log.cpp robot_model.cpp
           occupancy_grid.cpp map_file.cpp regular_file.cpp stamp_gate.cpp raycast.cpp grid_crop.cpp distance_transform.cpp
-  PUBLIC_DEPS botlab_lcmtypes lcm::lcm spdlog::spdlog fmt::fmt Threads::Threads
+  PUBLIC_DEPS botlab_lcmtypes botlab_random lcm::lcm spdlog::spdlog fmt::fmt Threads::Threads
   PRIVATE_DEPS CLI11::CLI11 yaml-cpp botlab_urdfdom)
 target_compile_definitions(botlab_common PRIVATE BOTLAB_REPO_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -6,9 +6,9 @@
 // trans is negative, so a reversing robot does not sample two half-turns. Beyond the report:
 // floors on the standard deviations and an optional isotropic position noise (sigma_xy) for
 // robots whose odometry errs sideways (e.g. a lidar off the rotation centre).
-#include <random>
 
 #include "common/pose2d.hpp"
+#include "common/random.hpp"
 #include "slam/slam_params.hpp"
 
 namespace botlab::slam {
@@ -38,16 +38,15 @@ class ActionModel {
 
   const MotionDelta& delta() const { return delta_; }
   /// Samples a new pose for one particle from eqs. 27-29.
-  template <class Rng>
   Pose2D sample(const Pose2D& pose, Rng& rng) const {
     MotionDelta noisy;
-    noisy.rot1 = delta_.rot1 + sigma_rot1_ * normal_(rng);
-    noisy.trans = delta_.trans + sigma_trans_ * normal_(rng);
-    noisy.rot2 = delta_.rot2 + sigma_rot2_ * normal_(rng);
+    noisy.rot1 = delta_.rot1 + sigma_rot1_ * rng.normal();
+    noisy.trans = delta_.trans + sigma_trans_ * rng.normal();
+    noisy.rot2 = delta_.rot2 + sigma_rot2_ * rng.normal();
     Pose2D out = apply_motion(pose, noisy);
     if (params_.sigma_xy > 0.0) {
-      out.x += params_.sigma_xy * normal_(rng);
-      out.y += params_.sigma_xy * normal_(rng);
+      out.x += params_.sigma_xy * rng.normal();
+      out.y += params_.sigma_xy * rng.normal();
     }
     return out;
   }
@@ -63,7 +62,6 @@ class ActionModel {
   Pose2D last_;
   MotionDelta delta_;
   double sigma_rot1_ = 0.0, sigma_trans_ = 0.0, sigma_rot2_ = 0.0;
-  mutable std::normal_distribution<double> normal_{0.0, 1.0};
 };
 
 }  // namespace botlab::slam

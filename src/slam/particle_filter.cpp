@@ -16,16 +16,15 @@ void ParticleFilter::initialize_at(const Pose2D& pose, int num_particles) {
 }
 
 bool ParticleFilter::draw_free(const OccupancyGrid& map, Pose2D& out) {
-  std::uniform_int_distribution<int> xs(0, map.width() - 1), ys(0, map.height() - 1);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   // Rejection sampling over the whole grid (the report regenerates particles until they are in
   // free space); bounded so that an almost-full map cannot loop forever.
   for (int tries = 0; tries < 100000; ++tries) {
-    const int x = xs(rng_), y = ys(rng_);
+    const int x = static_cast<int>(rng_.below(static_cast<uint64_t>(map.width())));
+    const int y = static_cast<int>(rng_.below(static_cast<uint64_t>(map.height())));
     if (map(x, y) >= 0) continue;
-    out.x = map.origin_x() + (x + unit(rng_)) * map.meters_per_cell();
-    out.y = map.origin_y() + (y + unit(rng_)) * map.meters_per_cell();
-    out.theta = wrap_angle((unit(rng_) * 2.0 - 1.0) * std::numbers::pi);
+    out.x = map.origin_x() + (x + rng_.uniform()) * map.meters_per_cell();
+    out.y = map.origin_y() + (y + rng_.uniform()) * map.meters_per_cell();
+    out.theta = wrap_angle((rng_.uniform() * 2.0 - 1.0) * std::numbers::pi);
     return true;
   }
   return false;
@@ -44,13 +43,11 @@ bool ParticleFilter::initialize_uniform(const OccupancyGrid& map, int num_partic
       for (size_t i = 0; i < map.cells().size(); ++i) {
         if (map.cells()[i] < 0) free_cells.push_back(i);
       }
-      std::uniform_int_distribution<size_t> pick(0, free_cells.size() - 1);
-      std::uniform_real_distribution<double> unit(0.0, 1.0);
-      const size_t c = free_cells[pick(rng_)];
+      const size_t c = free_cells[static_cast<size_t>(rng_.below(free_cells.size()))];
       const int x = static_cast<int>(c % static_cast<size_t>(map.width()));
       const int y = static_cast<int>(c / static_cast<size_t>(map.width()));
-      p.pose = {map.origin_x() + (x + unit(rng_)) * map.meters_per_cell(),
-                map.origin_y() + (y + unit(rng_)) * map.meters_per_cell(), (unit(rng_) * 2 - 1) * std::numbers::pi};
+      p.pose = {map.origin_x() + (x + rng_.uniform()) * map.meters_per_cell(),
+                map.origin_y() + (y + rng_.uniform()) * map.meters_per_cell(), (rng_.uniform() * 2 - 1) * std::numbers::pi};
     }
     p.parent = p.pose;
     p.weight = 1.0 / n;
@@ -72,8 +69,7 @@ void ParticleFilter::resample(int count) {
     total = n_in;
   }
   const double step = total / n;
-  std::uniform_real_distribution<double> u0(0.0, step);
-  const double r = u0(rng_);
+  const double r = rng_.uniform(0.0, step);
   int idx = 0;
   double s = particles_[0].weight;
   for (int i = 0; i < n; ++i) {
@@ -106,11 +102,10 @@ void ParticleFilter::draw_around(const Pose2D& pose, double sigma_xy, double sig
 }
 
 void ParticleFilter::jitter(double sigma_xy, double sigma_theta) {
-  std::normal_distribution<double> normal(0.0, 1.0);
   for (Particle& p : particles_) {
-    p.pose.x += sigma_xy * normal(rng_);
-    p.pose.y += sigma_xy * normal(rng_);
-    p.pose.theta = wrap_angle(p.pose.theta + sigma_theta * normal(rng_));
+    p.pose.x += sigma_xy * rng_.normal();
+    p.pose.y += sigma_xy * rng_.normal();
+    p.pose.theta = wrap_angle(p.pose.theta + sigma_theta * rng_.normal());
   }
 }
 

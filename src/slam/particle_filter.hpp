@@ -9,13 +9,13 @@
 // filter has lost the robot. Below `quality_threshold` (0.15) a `reinvigorate_fraction` of the
 // particles is replaced by particles drawn uniformly over the map's free cells.
 //
-// All random draws come from one std::mt19937_64 seeded from the parameters, so a replay is
-// deterministic. Buffers are allocated once per particle count, never per update.
+// All random draws come from one botlab::Rng (common/random.hpp) seeded from the parameters, so a
+// replay is deterministic, with every standard library. Buffers are allocated once per particle count, never per update.
 #include <cstdint>
-#include <random>
 #include <vector>
 
 #include "common/occupancy_grid.hpp"
+#include "common/random.hpp"
 #include "slam/action_model.hpp"
 #include "slam/sensor_model.hpp"
 #include "slam/slam_params.hpp"
@@ -79,12 +79,12 @@ class ParticleFilter {
 
   const std::vector<Particle>& particles() const { return particles_; }
   int size() const { return static_cast<int>(particles_.size()); }
-  std::mt19937_64& rng() { return rng_; }
+  Rng& rng() { return rng_; }
 
  private:
   bool draw_free(const OccupancyGrid& map, Pose2D& out);
   ParticleFilterParams params_;
-  std::mt19937_64 rng_;
+  Rng rng_;
   std::vector<Particle> particles_;
   std::vector<Particle> scratch_;
   std::vector<double> log_w_;

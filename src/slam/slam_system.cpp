@@ -125,7 +125,7 @@ void SlamSystem::reset(Mode mode, bool retain_pose) {
   if (retain_pose) {
     initial_pose_ = pose_.pose;
   } else {
-    initial_pose_ = {};
+    initial_pose_.reset();  // the odometry pose at the next scan
   }
   started_ = false;
   relocalizing_ = false;
@@ -315,10 +315,15 @@ bool SlamSystem::process_scan(const LaserScan& scan) {
       initial_pose_ = compose(resume_->first, relative(resume_->second, cur_odom.pose));
       resume_.reset();
     }
-    start_filter(initial_pose_);
+    // Without a given start the map frame is the odometry frame: the robot may have driven since
+    // odometry started (the controller follows odometry until the first SLAM pose), and SLAM_POSE
+    // must not jump from MBOT_ODOMETRY by what it drove.
+    const Pose2D start = initial_pose_ ? *initial_pose_ : cur_odom.pose;
+    if (!initial_pose_) recenter_new_map(start);
+    start_filter(start);
     action_.reset();
     action_.update_odometry(cur_odom.pose);
-    pose_ = filter_pose_ = {t, initial_pose_};
+    pose_ = filter_pose_ = {t, start};
     // The first scan's own motion: odometry at its first ray, mapped onto the initial pose.
     StampedPose prev_odom = cur_odom;
     if (const auto s = odometry_.at(scan.start_time(), gap); s && scan.start_time() < t) {
@@ -331,7 +336,7 @@ bool SlamSystem::process_scan(const LaserScan& scan) {
       prev_odom_ = prev_odom;
       run_filter(scan, prev_odom, cur_odom);
     } else {
-      const StampedPose prev{prev_odom.utime, compose(initial_pose_, relative(cur_odom.pose, prev_odom.pose))};
+      const StampedPose prev{prev_odom.utime, compose(start, relative(cur_odom.pose, prev_odom.pose))};
       map_scan(scan, prev, pose_);
       if (graph_on()) add_graph_node();
     }
@@ -471,6 +476,20 @@ void SlamSystem::match_odometry(const Pose2D& odom_ref, const Pose2D& odom_cur) 
     ++counters_.scan_matched;
   }
   matched_ = matched;
+}
+
+void SlamSystem::recenter_new_map(const Pose2D& start) {
+  // A new, empty map is placed around the start as the configured grid lies around the origin
+  // (odometry that starts far from its origin would otherwise make the map grow, or clip, towards it).
+  if (!map_new_ || map_fixed_ || mode_ == Mode::kLocalizationOnly) return;
+  const double res = map_.meters_per_cell();
+  const double dx = std::round(start.x / res) * res, dy = std::round(start.y / res) * res;
+  if (dx == 0.0 && dy == 0.0) return;
+  MappingParams shifted = params_.mapping;
+  shifted.origin_x += dx;
+  shifted.origin_y += dy;
+  map_ = Mapper::make_grid(shifted);
+  set_fields();
 }
 
 bool SlamSystem::graph_on() const {

@@ -88,12 +88,14 @@ class SlamSystem {
 
   Mode mode() const { return mode_; }
   /// Switches mode (MBOT_SYSTEM_RESET). Keeps the pose if retain_pose, else starts at the
-  /// origin (or relocalizes, after request_relocalization()). Localization keeps the map (given or
+  /// odometry pose of the next scan (or relocalizes, after request_relocalization()). Localization keeps the map (given or
   /// built so far) and fixes it; full SLAM keeps it if it was given or retain_pose; other modes,
   /// and full SLAM without retain_pose, start a new map.
   void reset(Mode mode, bool retain_pose);
   /// A known map (localization-only, or full SLAM continuing on it). Throws on an empty grid.
   void set_map(const OccupancyGrid& map);
+  /// The first scan's pose. Without one SLAM starts at the odometry pose of its first scan: the
+  /// map frame is the odometry frame (a new map is placed around that pose).
   void set_initial_pose(const Pose2D& pose);
   /// Resuming after a restart (slam/checkpoint.hpp): the first scan starts the filter at `pose`
   /// moved on by the odometry since `odometry_then`, i.e. in the frame of the earlier run.
@@ -142,6 +144,7 @@ class SlamSystem {
   /// the front end follows its newest node and the map is drawn anew.
   void add_graph_node();
   bool graph_on() const;
+  void recenter_new_map(const Pose2D& start);
   void redraw_map_from_graph();
   void start_filter(const Pose2D& pose);
   void run_filter(const LaserScan& scan, const StampedPose& odom_prev, const StampedPose& odom_cur);
@@ -174,7 +177,9 @@ class SlamSystem {
   StampGate external_gate_;
   StampGate scan_gate_;
   SlamCounters counters_;
-  Pose2D initial_pose_;
+  // The first scan's pose; none: the odometry pose at the first scan (the map frame starts as the
+  // odometry frame, so that SLAM_POSE and MBOT_ODOMETRY agree until odometry drifts).
+  std::optional<Pose2D> initial_pose_;
   std::optional<std::pair<Pose2D, Pose2D>> resume_;  // (pose, odometry then)
   bool started_ = false;
   bool reloc_requested_ = false;

@@ -63,7 +63,10 @@ TEST(Checkpoint, ResumedSlamContinuesInTheSameFrame) {
   o.rays = 180;
   const testing::SyntheticLog log = testing::make_log(world, o);
   const size_t kill_at = 30, restart_at = 40;  // ~1.4 s of scans lost in between
+  // The first run's frame is not the odometry's (as when it was started with --initial-pose), so
+  // that a restart without the checkpoint, which starts at the odometry pose, is told apart.
   SlamSystem a(params(), Mode::kFullSlam);
+  a.set_initial_pose({0.8, -0.6, 0.5});
   size_t oi = 0;
   Checkpoint ck;
   std::vector<StampedPose> a_poses;

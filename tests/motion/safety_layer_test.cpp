@@ -3,8 +3,8 @@
 #include <cmath>
 #include <deque>
 #include <numbers>
-#include <random>
 
+#include "common/random.hpp"
 #include "motion/safety_layer.hpp"
 #include "motion/stuck_detector.hpp"
 
@@ -213,9 +213,8 @@ TEST(SafetyLayer, ScanPointsInTheRobotFrame) {
 namespace {
 
 // A lidar scan (robot frame) of a closed rectangular room [x0,x1] x [y0,y1] from pose `at`, with noise.
-std::vector<Point2> room_scan(const Pose2D& at, std::mt19937& rng, double x0 = -1.0, double x1 = 4.0, double y0 = -0.3,
+std::vector<Point2> room_scan(const Pose2D& at, Rng& rng, double x0 = -1.0, double x1 = 4.0, double y0 = -0.3,
                               double y1 = 0.3) {
-  std::normal_distribution<double> noise(0.0, 0.008);
   std::vector<Point2> pts;
   for (int i = 0; i < 360; ++i) {
     const double a = 2.0 * std::numbers::pi * i / 360.0;
@@ -225,7 +224,7 @@ std::vector<Point2> room_scan(const Pose2D& at, std::mt19937& rng, double x0 = -
     if (dx < -1e-9) t = std::min(t, (x0 - at.x) / dx);
     if (dy > 1e-9) t = std::min(t, (y1 - at.y) / dy);
     if (dy < -1e-9) t = std::min(t, (y0 - at.y) / dy);
-    const double r = t + noise(rng);
+    const double r = t + rng.normal(0.0, 0.008);
     pts.push_back({r * std::cos(a), r * std::sin(a)});
   }
   return pts;
@@ -234,7 +233,7 @@ std::vector<Point2> room_scan(const Pose2D& at, std::mt19937& rng, double x0 = -
 }  // namespace
 
 TEST(StuckDetector, WheelsTurningWhileScansAndGyroShowNoMotion) {
-  std::mt19937 rng(3);
+  Rng rng(3);
   StuckDetector d;
   const Pose2D truth{0.5, 0.0, 0.0};  // pinned in a 2.5 m x 2 m room: the true pose does not move
   const auto room = [&](const Pose2D& at) { return room_scan(at, rng, -1.0, 1.5, -1.0, 1.0); };
@@ -268,7 +267,7 @@ TEST(StuckDetector, WheelsTurningWhileScansAndGyroShowNoMotion) {
 }
 
 TEST(StuckDetector, NoDetectionWhileTheRobotReallyMoves) {
-  std::mt19937 rng(5);
+  Rng rng(5);
   // Driving straight down a 0.6 m corridor at 0.15-0.4 m/s, odometry agreeing with the truth (a
   // corridor is where the scans change least).
   for (const double speed : {0.15, 0.4}) {

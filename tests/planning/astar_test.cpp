@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 #include <queue>
-#include <random>
 
+#include "common/random.hpp"
 #include "planning/astar.hpp"
 #include "planning/astar_cases.hpp"
 #include "planning/grid_search.hpp"
@@ -83,11 +83,11 @@ double dijkstra_cost(const OccupancyGrid& g, const SearchParams& p, Cell s, Cell
 }  // namespace
 
 TEST(AStar, OptimalAgainstDijkstraOnRandomGrids) {
-  std::mt19937 rng(7);
+  Rng rng(7);
   int compared = 0, both_found = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    const int w = 8 + static_cast<int>(rng() % 25), h = 8 + static_cast<int>(rng() % 25);
-    const OccupancyGrid g = random_grid(rng, w, h, 0.04 + (rng() % 10) / 100.0, 0.01, 0.05);
+    const int w = 8 + static_cast<int>(rng.below(25)), h = 8 + static_cast<int>(rng.below(25));
+    const OccupancyGrid g = random_grid(rng, w, h, 0.04 + (rng.below(10)) / 100.0, 0.01, 0.05);
     SearchParams p;
     p.min_distance_to_obstacle = trial % 3 == 0 ? 0.0 : 0.05;
     p.max_distance_with_cost = trial % 2 ? 0.3 : 0.0;
@@ -95,8 +95,8 @@ TEST(AStar, OptimalAgainstDijkstraOnRandomGrids) {
     AStarPlanner planner(p);
     planner.set_map(g);
     for (int q = 0; q < 10; ++q) {
-      const Cell s{static_cast<int>(rng() % w), static_cast<int>(rng() % h)};
-      const Cell t{static_cast<int>(rng() % w), static_cast<int>(rng() % h)};
+      const Cell s{static_cast<int>(rng.below(w)), static_cast<int>(rng.below(h))};
+      const Cell t{static_cast<int>(rng.below(w)), static_cast<int>(rng.below(h))};
       const Point2 sp = g.cell_center(s.x, s.y), tp = g.cell_center(t.x, t.y);
       const PlanResult r = planner.plan({sp.x, sp.y, 0}, {tp.x, tp.y, 0});
       const double expected = dijkstra_cost(g, p, s, t);

@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <limits>
-#include <random>
 
+#include "common/random.hpp"
 #include "common/distance_transform.hpp"
 #include "planning/obstacle_distance_grid.hpp"
 #include "test_grids.hpp"
@@ -33,11 +33,11 @@ double brute_force(const OccupancyGrid& g, int x, int y, bool unknown_is_obstacl
 }  // namespace
 
 TEST(ObstacleDistanceGrid, MatchesBruteForceOnRandomGrids) {
-  std::mt19937 rng(42);
+  Rng rng(42);
   for (int trial = 0; trial < 40; ++trial) {
-    const int w = 1 + static_cast<int>(rng() % 40), h = 1 + static_cast<int>(rng() % 40);
-    const double p_occ = (rng() % 100) / 400.0;
-    const double p_unk = (rng() % 100) / 400.0;
+    const int w = 1 + static_cast<int>(rng.below(40)), h = 1 + static_cast<int>(rng.below(40));
+    const double p_occ = (rng.below(100)) / 400.0;
+    const double p_unk = (rng.below(100)) / 400.0;
     const OccupancyGrid g = test_grids::random_grid(rng, w, h, p_occ, p_unk, trial % 2 ? 0.05 : 0.1);
     for (bool unknown : {true, false}) {
       ObstacleDistanceGrid d(g, unknown);

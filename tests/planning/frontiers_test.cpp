@@ -4,8 +4,8 @@
 #include <cmath>
 #include <deque>
 #include <limits>
-#include <random>
 
+#include "common/random.hpp"
 #include "planning/astar.hpp"
 #include "planning/frontiers.hpp"
 #include "test_grids.hpp"
@@ -273,8 +273,8 @@ void expect_same_frontiers(const OccupancyGrid& g, const Pose2D& robot) {
 }  // namespace
 
 TEST(Frontiers, LinearSearchEqualsTheReferenceOnRandomGrids) {
-  std::mt19937 rng(20261220);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Rng rng(20261220);
+  const auto u = [](Rng& r) { return r.uniform(); };
   int with_targets = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const int w = 20 + static_cast<int>(u(rng) * 60), h = 20 + static_cast<int>(u(rng) * 60);

@@ -3,32 +3,32 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
+#include "common/random.hpp"
 #include "planning/jump_point_search.hpp"
 #include "planning/movingai.hpp"
 
 using namespace botlab::planning;
+using botlab::Rng;
 
 namespace {
 
-MovingAiMap random_map(std::mt19937& rng, int w, int h, double p_blocked) {
+MovingAiMap random_map(Rng& rng, int w, int h, double p_blocked) {
   MovingAiMap m;
   m.width = w;
   m.height = h;
   m.passable.resize(static_cast<size_t>(w) * h);
-  std::bernoulli_distribution blocked(p_blocked);
-  for (auto& c : m.passable) c = blocked(rng) ? 0 : 1;
+  for (auto& c : m.passable) c = rng.bernoulli(p_blocked) ? 0 : 1;
   return m;
 }
 
 // Rooms and corridors: horizontal and vertical walls with random doors.
-MovingAiMap rooms_map(std::mt19937& rng, int w, int h) {
+MovingAiMap rooms_map(Rng& rng, int w, int h) {
   MovingAiMap m;
   m.width = w;
   m.height = h;
   m.passable.assign(static_cast<size_t>(w) * h, 1);
-  std::uniform_int_distribution<int> door(0, 9);
+  const auto door = [](Rng& r) { return static_cast<int>(r.below(10)); };
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const bool wall = (x % 10 == 5 && door(rng) != 0) || (y % 8 == 4 && door(rng) > 1);
@@ -38,11 +38,12 @@ MovingAiMap rooms_map(std::mt19937& rng, int w, int h) {
   return m;
 }
 
-int compare_on(const MovingAiMap& map, std::mt19937& rng, int queries) {
+int compare_on(const MovingAiMap& map, Rng& rng, int queries) {
   MovingAiSolver astar(map);
   JumpPointSearch jps;
   jps.set_grid(map.width, map.height, map.passable);
-  std::uniform_int_distribution<int> ux(0, map.width - 1), uy(0, map.height - 1);
+  const auto ux = [&](Rng& r) { return static_cast<int>(r.below(static_cast<uint64_t>(map.width))); };
+  const auto uy = [&](Rng& r) { return static_cast<int>(r.below(static_cast<uint64_t>(map.height))); };
   int found = 0;
   for (int q = 0; q < queries; ++q) {
     const int sx = ux(rng), sy = uy(rng), gx = ux(rng), gy = uy(rng);
@@ -61,7 +62,7 @@ int compare_on(const MovingAiMap& map, std::mt19937& rng, int queries) {
 }  // namespace
 
 TEST(JumpPointSearch, SameLengthAsAStarOnRandomGrids) {
-  std::mt19937 rng(7);
+  Rng rng(7);
   int found = 0;
   for (const double p : {0.0, 0.1, 0.2, 0.3, 0.4}) {
     for (int k = 0; k < 4; ++k) {
@@ -73,7 +74,7 @@ TEST(JumpPointSearch, SameLengthAsAStarOnRandomGrids) {
 }
 
 TEST(JumpPointSearch, SameLengthAsAStarInRoomsAndCorridors) {
-  std::mt19937 rng(11);
+  Rng rng(11);
   int found = 0;
   for (int k = 0; k < 5; ++k) found += compare_on(rooms_map(rng, 64 + 10 * k, 48 + 8 * k), rng, 200);
   EXPECT_GT(found, 500);

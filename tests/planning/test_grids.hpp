@@ -1,9 +1,9 @@
 #pragma once
 // Helpers shared by the planning tests: random and hand-drawn grids.
-#include <random>
 #include <string>
 #include <vector>
 
+#include "common/random.hpp"
 #include "common/occupancy_grid.hpp"
 
 namespace botlab::planning::test_grids {
@@ -23,13 +23,12 @@ inline OccupancyGrid grid_from_rows(const std::vector<std::string>& rows, double
   return g;
 }
 
-inline OccupancyGrid random_grid(std::mt19937& rng, int w, int h, double p_occupied, double p_unknown,
+inline OccupancyGrid random_grid(Rng& rng, int w, int h, double p_occupied, double p_unknown,
                                  double mpc = 0.05) {
   OccupancyGrid g(w, h, mpc, -0.5 * w * mpc, -0.5 * h * mpc);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      const double r = u(rng);
+      const double r = rng.uniform();
       g(x, y) = r < p_occupied ? 100 : r < p_occupied + p_unknown ? 0 : -100;
     }
   }

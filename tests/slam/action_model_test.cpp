@@ -60,7 +60,7 @@ TEST(ActionModel, SamplesHaveTheModelledSpread) {
   ActionModel model(p);
   model.update_odometry({0, 0, 0});
   model.update_odometry({1.0, 0, 0.0});
-  std::mt19937_64 rng(3);
+  Rng rng(3);
   double sum = 0, sum2 = 0;
   const int n = 20000;
   for (int i = 0; i < n; ++i) {

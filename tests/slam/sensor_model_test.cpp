@@ -1,19 +1,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
+#include "common/random.hpp"
 #include "slam/sensor_model.hpp"
 
 namespace botlab::slam {
 namespace {
 
 OccupancyGrid random_grid(uint64_t seed, int w, int h, double density) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::uniform_int_distribution<int> v(-128, 127);
+  Rng rng(seed);
   OccupancyGrid g(w, h, 0.05, -1.0, -2.0, 0);
-  for (auto& c : g.cells()) c = static_cast<int8_t>(u(rng) < density ? v(rng) : -50);
+  for (auto& c : g.cells()) c = static_cast<int8_t>(rng.uniform() < density ? static_cast<int>(rng.below(256)) - 128 : -50);
   return g;
 }
 
@@ -37,8 +35,8 @@ TEST(ObstacleDistanceField, IncrementalUpdateEqualsRecompute) {
   OccupancyGrid g = random_grid(5, 80, 80, 0.01);
   ObstacleDistanceField field;
   field.compute(g, 20, 10);
-  std::mt19937_64 rng(9);
-  std::uniform_int_distribution<int> pos(0, 79);
+  Rng rng(9);
+  const auto pos = [&](Rng& r) { return static_cast<int>(r.below(80)); };
   for (int round = 0; round < 20; ++round) {
     CellBox box;
     for (int k = 0; k < 5; ++k) {
@@ -63,16 +61,15 @@ TEST(SensorModel, WeightsEqualTheReportsBfsDefinition) {
   SensorModel model(sp, mp);
   model.set_map(g);
   LaserScan scan;
-  std::mt19937_64 rng(4);
-  std::uniform_real_distribution<float> r(0.2f, 4.0f);
+  Rng rng(4);
   for (int i = 0; i < 180; ++i) {
-    scan.ranges.push_back(r(rng));
+    scan.ranges.push_back(static_cast<float>(rng.uniform(0.2, 4.0)));
     scan.thetas.push_back(static_cast<float>(-M_PI + 2 * M_PI * i / 180));
   }
   model.prepare_scan(scan, {0, {}}, {0, {}});
-  std::uniform_real_distribution<double> px(-0.5, 4.5), py(-1.5, 2.5), pt(-M_PI, M_PI);
   for (int k = 0; k < 200; ++k) {
-    const Pose2D pose{px(rng), py(rng), pt(rng)};
+    const double x = rng.uniform(-0.5, 4.5), y = rng.uniform(-1.5, 2.5), t = rng.uniform(-M_PI, M_PI);
+    const Pose2D pose{x, y, t};
     double reference = 0.0;
     for (size_t i = 0; i < scan.ranges.size(); ++i) {
       const double a = pose.theta + scan.thetas[i];

@@ -104,7 +104,7 @@ TEST(RealData, IntelFullSlamRelationError) {
                                  "--log " + lcm + " --relations " + d + "intel.relations --map " + temp_dir("intel") + "/map.map");
   EXPECT_EQ(j["relation_error"]["used"].get<int>(), 90);
   // GMapping scores 0.036 m, Kuemmerle's graph SLAM 0.031 m, raw odometry 3.31 m on these 90
-  // relations; measured 0.0185-0.0186 m over filter seeds 1-3 (0.042 m without scan matching).
+  // relations; measured 0.019-0.023 m over filter seeds 1-3 (0.042 m without scan matching).
   EXPECT_LT(j["relation_error"]["translation_m"]["mean"].get<double>(), 0.03);
   EXPECT_GT(j["odometry_relation_error"]["translation_m"]["mean"].get<double>(), 1.0);
 }
@@ -115,7 +115,7 @@ TEST(RealData, MitCsailFullSlam) {
   ASSERT_EQ(run_command(kBin + "/carmen2lcm " + d + "mit-csail.clf.gz " + lcm + " --truth " + d + "csail.corrected.log.gz").status, 0);
   const auto j = replay_and_eval("csail", lcm, "--num-particles 500 --config " + kRepo + "/config/sensors/carmen.yaml",
                                  "--log " + lcm + " --map " + temp_dir("csail") + "/map.map");
-  // Measured 0.099-0.125 m over filter seeds 1-3 (0.27 m without scan matching; odometry 8.7 m).
+  // Measured 0.071-0.096 m over filter seeds 1-3 (0.27 m without scan matching; odometry 8.7 m).
   EXPECT_LT(j["pose_error"]["translation_m"]["rms"].get<double>(), 0.25);
   EXPECT_LT(j["pose_error"]["translation_m"]["rms"].get<double>(), j["odometry_pose_error"]["translation_m"]["rms"].get<double>() / 20);
 }
@@ -128,8 +128,8 @@ TEST(RealData, IntelWithDriftingOdometry) {
   ASSERT_EQ(run_command(kBin + "/carmen_drift " + d + "intel-corrected.log.gz " + lcm + " --seed 2").status, 0);
   const auto j = replay_and_eval("intel_drift", lcm, "--num-particles 500 --config " + kRepo + "/config/sensors/carmen.yaml",
                                  "--align ls --log " + lcm);
-  // Measured 0.061-0.143 m over noise seeds 1-3 x filter seeds 1-3 (odometry 6-8 m; 0.38 m for
-  // noise seed 1 without scan matching).
+  // Measured 0.059-0.183 m over noise seeds 1-3 x filter seeds 1-3 (odometry 4-12 m; 0.38 m for
+  // noise seed 1 of the earlier, std:: noise without scan matching).
   EXPECT_LT(j["pose_error"]["translation_m"]["rms"].get<double>(), 0.25);
   EXPECT_LT(j["pose_error"]["rotation_deg"]["rms"].get<double>(), 2.0);
   EXPECT_GT(j["odometry_pose_error"]["translation_m"]["rms"].get<double>(), 2.0);

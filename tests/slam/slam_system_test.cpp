@@ -136,28 +136,43 @@ TEST(SlamSystem, RelocalizationFindsThePose) {
 // The maze explorer's second part: SLAM switched (MBOT_SYSTEM_RESET) from full SLAM to
 // localization relocalizes on the map it has built, and leaves that map as it is.
 TEST(SlamSystem, ResetToLocalizationRelocalizesOnTheMapBuiltSoFar) {
+  // Full SLAM for 18 s, then a reset to localization without the pose and a global relocalization
+  // on the map built so far, for filter seeds 1-12. The room is almost symmetric under a half
+  // turn, so a seed may settle on the twin; the filter declares convergence at a 5 cm spread, so
+  // the pose at that moment may be a few centimetres off before tracking sharpens it.
+  // Measured (seeds 1-12): 11 end within 2 cm; at convergence 0.8-8.5 cm; seed 10 on the twin.
   const OccupancyGrid world = make_world(kCell);
   SyntheticOptions o;
   o.duration = 30.0;
   const SyntheticLog log = make_log(world, o);
-  SlamSystem slam(world_params(), Mode::kFullSlam);
-  slam.set_initial_pose(log.truth.front().pose);
-  const int64_t t0 = log.scans.front().end_time();
-  const int64_t half = t0 + 18'000'000;
-  size_t oi = 0;
-  feed(slam, log, t0, half, oi);
-  const OccupancyGrid built = slam.map();
-  EXPECT_GE(map_quality(built, world).precision, 0.9);
-  slam.reset(Mode::kLocalizationOnly, false);
-  slam.request_relocalization();
-  feed(slam, log, half, INT64_MAX, oi);
-  ASSERT_TRUE(slam.relocalization().converged);
-  const Pose2D truth = truth_at(log, slam.relocalization().utime);
-  EXPECT_LT(distance(truth, slam.relocalization().pose), 0.05);
-  EXPECT_LT(std::abs(angle_diff(truth.theta, slam.relocalization().pose.theta)), 3 * M_PI / 180);
-  const Pose2D end_truth = truth_at(log, slam.pose().utime);
-  EXPECT_LT(distance(end_truth, slam.pose().pose), 0.05);
-  EXPECT_EQ(slam.map().cells(), built.cells());  // localization does not map
+  int tracked = 0, close_at_convergence = 0;
+  for (int seed = 1; seed <= 12; ++seed) {
+    SlamParams p = world_params();
+    p.filter.seed = seed;
+    SlamSystem slam(p, Mode::kFullSlam);
+    slam.set_initial_pose(log.truth.front().pose);
+    const int64_t t0 = log.scans.front().end_time();
+    const int64_t half = t0 + 18'000'000;
+    size_t oi = 0;
+    feed(slam, log, t0, half, oi);
+    const OccupancyGrid built = slam.map();
+    EXPECT_GE(map_quality(built, world).precision, 0.9);
+    slam.reset(Mode::kLocalizationOnly, false);
+    slam.request_relocalization();
+    feed(slam, log, half, INT64_MAX, oi);
+    ASSERT_TRUE(slam.relocalization().converged) << "seed " << seed;
+    const Pose2D truth = truth_at(log, slam.relocalization().utime);
+    const double at = distance(truth, slam.relocalization().pose);
+    const Pose2D end_truth = truth_at(log, slam.pose().utime);
+    const double end = distance(end_truth, slam.pose().pose);
+    const double end_deg = std::abs(angle_diff(end_truth.theta, slam.pose().pose.theta)) * 180 / M_PI;
+    std::printf("seed %d: at convergence %.3f m, at the end %.3f m %.2f deg\n", seed, at, end, end_deg);
+    close_at_convergence += at < 0.1;
+    tracked += end < 0.05 && end_deg < 3.0;
+    EXPECT_EQ(slam.map().cells(), built.cells());  // localization does not map
+  }
+  EXPECT_GE(tracked, 11);
+  EXPECT_GE(close_at_convergence, 11);
 }
 
 TEST(SlamSystem, ResetToLocalizationRetainingThePoseKeepsMapAndPose) {
@@ -429,6 +444,52 @@ TEST(SlamSystem, FullSlamWithThePoseGraphTracksAndItsMapIsDrawnFromTheGraph) {
   // A new map (reset without the pose) starts a new graph.
   b.reset(Mode::kFullSlam, false);
   EXPECT_EQ(b.scan_graph().size(), 0u);
+}
+
+}  // namespace
+}  // namespace botlab::slam
+
+namespace botlab::slam {
+namespace {
+
+TEST(SlamSystem, WithoutAGivenStartSlamStartsAtTheOdometryPoseAndPlacesTheNewMapAroundIt) {
+  // The map frame is the odometry frame: odometry that reads (500, -300, 0.7) at the start (a
+  // robot that drove before SLAM started, or odometry with its own origin) gives a first SLAM pose
+  // equal to it, a map around it (no growth towards the origin, nothing clipped) and poses that
+  // follow the truth in that frame.
+  const OccupancyGrid world = testing::make_world(kCell);
+  testing::SyntheticOptions o;
+  o.duration = 12.0;
+  testing::SyntheticLog log = testing::make_log(world, o);
+  const Pose2D frame{500.0, -300.0, 0.7};
+  const Pose2D odom0 = log.odometry.front().pose, truth0 = log.truth.front().pose;
+  for (auto& p : log.odometry) p.pose = compose(frame, relative(odom0, p.pose));
+  // A map left around the origin would have to grow 500 m (beyond mapping.max_size_m): clipped.
+  SlamSystem slam(world_params(), Mode::kFullSlam);
+  size_t oi = 0;
+  ASSERT_GT(testing::feed(slam, log, 0, log.scans.front().end_time() + 1, oi), 0);
+  const Pose2D first = slam.pose().pose;
+  EXPECT_NEAR(first.x, 500.0, 0.02);  // odometry is still at the start while the robot stands
+  EXPECT_NEAR(first.y, -300.0, 0.02);
+  EXPECT_NEAR(first.theta, 0.7, 0.01);
+  const OccupancyGrid& m = slam.map();
+  EXPECT_LT(m.origin_x(), 500.0);
+  EXPECT_GT(m.origin_x() + m.width() * m.meters_per_cell(), 500.0);
+  EXPECT_LT(m.origin_y(), -300.0);
+  EXPECT_GT(m.origin_y() + m.height() * m.meters_per_cell(), -300.0);
+  testing::feed(slam, log, log.scans.front().end_time() + 1, INT64_MAX, oi);
+  EXPECT_EQ(slam.counters().clipped_scans, 0);
+  EXPECT_LT(slam.map().width() * slam.map().meters_per_cell(), 40.0);
+  // The truth in the odometry's frame.
+  const Pose2D end_truth = compose(frame, relative(truth0, testing::truth_at(log, slam.pose().utime)));
+  EXPECT_LT(distance(end_truth, slam.pose().pose), 0.05);
+  // A given start wins: the same log from set_initial_pose starts there.
+  SlamSystem given(world_params(), Mode::kFullSlam);
+  given.set_initial_pose(truth0);
+  size_t og = 0;
+  testing::feed(given, log, 0, log.scans.front().end_time() + 1, og);
+  EXPECT_NEAR(given.pose().pose.x, truth0.x, 1e-9);
+  EXPECT_NEAR(given.pose().pose.y, truth0.y, 1e-9);
 }
 
 }  // namespace

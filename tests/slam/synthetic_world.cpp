@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <random>
 
+#include "common/random.hpp"
 #include "common/raycast.hpp"
 
 namespace botlab::slam::testing {
@@ -68,8 +68,7 @@ Pose2D trajectory_pose(double t, double speed) {
 
 SyntheticLog make_log(const OccupancyGrid& world, const SyntheticOptions& o) {
   SyntheticLog log;
-  std::mt19937_64 rng(o.seed);
-  std::normal_distribution<double> normal(0.0, 1.0);
+  Rng rng(o.seed);
   const int64_t dt_odom = 20'000;
   const int64_t total = static_cast<int64_t>(o.duration * 1e6);
   Pose2D odom{};
@@ -80,9 +79,9 @@ SyntheticLog make_log(const OccupancyGrid& world, const SyntheticOptions& o) {
       const Pose2D rel = relative(prev_truth, truth);
       const double dist = std::hypot(rel.x, rel.y);
       Pose2D noisy = rel;
-      noisy.x = rel.x * (1.0 + o.odom_scale_error) + o.odom_noise * dist * normal(rng);
+      noisy.x = rel.x * (1.0 + o.odom_scale_error) + o.odom_noise * dist * rng.normal();
       noisy.y = rel.y * (1.0 + o.odom_scale_error);
-      noisy.theta = rel.theta + o.odom_heading_drift * dist + o.odom_noise * dist * normal(rng);
+      noisy.theta = rel.theta + o.odom_heading_drift * dist + o.odom_noise * dist * rng.normal();
       odom = compose(odom, noisy);
     }
     prev_truth = truth;
@@ -97,7 +96,7 @@ SyntheticLog make_log(const OccupancyGrid& world, const SyntheticOptions& o) {
       const double theta = -std::numbers::pi + 2.0 * std::numbers::pi * i / o.rays;
       const Pose2D p = trajectory_pose(std::max(0.0, ti * 1e-6 - o.still_time), o.speed);
       const RayHit hit = cast_ray(world, p.x, p.y, p.theta + theta, 12.0);
-      float range = hit.hit ? static_cast<float>(hit.range + o.range_noise * normal(rng)) : 0.0f;
+      float range = hit.hit ? static_cast<float>(hit.range + o.range_noise * rng.normal()) : 0.0f;
       scan.ranges.push_back(range);
       scan.thetas.push_back(static_cast<float>(theta));
       scan.times.push_back(o.start_utime + ti);

@@ -1,21 +1,27 @@
 #pragma once
-// The simulator's random numbers: std::mt19937_64 (whose output sequence the C++ standard fixes)
-// with our own uniform and normal transforms, so that a seed gives the same numbers with any
-// standard library, unlike std::normal_distribution whose algorithm is unspecified.
+// botlab's one random number generator: std::mt19937_64 (whose output sequence the C++ standard
+// fixes) with our own uniform, integer and normal transforms, so that a seed gives the same
+// numbers with every standard library and compiler. std::normal_distribution and the other
+// std:: distributions are not used: their algorithms are unspecified, so a replay or a simulation
+// would differ between toolchains. Header-only and free of other dependencies. (The firmware's
+// plant keeps its own portable generator, firmware/plant/rng.hpp, a xoshiro256**: the committed
+// simulator logs are its stream, and logs/ must regenerate identically.)
 #include <cmath>
 #include <cstdint>
 #include <random>
 
-namespace botlab::sim {
+namespace botlab {
 
 class Rng {
  public:
-  explicit Rng(uint64_t seed) : engine_(seed) {}
+  explicit Rng(uint64_t seed = 1) : engine_(seed) {}
 
+  /// 64 random bits.
+  uint64_t next_u64() { return engine_(); }
   /// Uniform in [0, 1) from the top 53 bits.
   double uniform() { return static_cast<double>(engine_() >> 11) * (1.0 / 9007199254740992.0); }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  /// Uniform integer in [0, n).
+  /// Uniform integer in [0, n) (0 for n = 0).
   uint64_t below(uint64_t n) { return n == 0 ? 0 : engine_() % n; }
   bool bernoulli(double p) { return uniform() < p; }
 
@@ -45,4 +51,4 @@ class Rng {
   double spare_ = 0.0;
 };
 
-}  // namespace botlab::sim
+}  // namespace botlab

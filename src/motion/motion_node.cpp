@@ -63,14 +63,11 @@ void MotionNode::on_odometry(const mbot_lcm_msgs::pose2D_t& pose, int64_t) {
     return;
   }
   odometry_ = pose;
-  if (!odometry_history_.empty() && pose.utime <= odometry_history_.back().utime) {
+  if (pose.utime <= odometry_history_.newest()) {
     odometry_history_.clear();  // the odometry clock went back (reset, new timesync): start over
     ++odometry_clock_resets_;
   }
-  odometry_history_.push_back(stamped(pose));
-  while (odometry_history_.size() > 2 && span_us(odometry_history_.front().utime, odometry_history_.back().utime) > 1e6) {
-    odometry_history_.pop_front();
-  }
+  odometry_history_.add(stamped(pose));
 }
 
 std::optional<Pose2D> MotionNode::current_pose(int64_t now) const {
@@ -80,13 +77,9 @@ std::optional<Pose2D> MotionNode::current_pose(int64_t now) const {
   }
   const Pose2D slam = from_lcm(*slam_pose_);
   const int64_t t = slam_pose_->utime;
-  if (odometry_history_.size() < 2 || t < odometry_history_.front().utime || t > odometry_history_.back().utime) {
-    return slam;
-  }
-  size_t i = 1;
-  while (i + 1 < odometry_history_.size() && odometry_history_[i].utime < t) ++i;
-  const Pose2D odom_then = interpolate(odometry_history_[i - 1], odometry_history_[i], t);
-  return compose(slam, relative(odom_then, odometry_history_.back().pose));
+  const auto odom_then = odometry_history_.size() < 2 ? std::nullopt : odometry_history_.between(t);
+  if (!odom_then) return slam;
+  return compose(slam, relative(*odom_then, odometry_history_.back().pose));
 }
 
 void MotionNode::on_timesync(const mbot_lcm_msgs::timestamp_t&, int64_t) { synced_ = true; }

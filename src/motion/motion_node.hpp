@@ -12,11 +12,11 @@
 #include <mbot_lcm_msgs/twist2D_t.hpp>
 
 #include <cstdint>
-#include <deque>
 #include <optional>
 
 #include "common/plausibility.hpp"
 #include "common/pose2d.hpp"
+#include "common/pose_buffer.hpp"
 #include "motion/carrot_controller.hpp"
 #include "motion/safety_layer.hpp"
 #include "motion/stuck_detector.hpp"
@@ -78,7 +78,7 @@ class MotionNode {
   CarrotController controller_;
   bool synced_ = false;
   std::optional<mbot_lcm_msgs::pose2D_t> slam_pose_, odometry_;
-  std::deque<StampedPose> odometry_history_;  // the last second of odometry, by utime
+  PoseBuffer odometry_history_{100000, 1'000'000};  // the last second of odometry, by utime
   int64_t slam_received_ = 0;
   int64_t current_path_utime_ = -1;
   int32_t current_path_length_ = -1;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "common/pose_buffer.hpp"
 #include "common/time.hpp"
 
 namespace botlab::slam {
@@ -25,34 +26,20 @@ ErrorStats error_stats(const std::vector<double>& errors) {
   return s;
 }
 
-namespace {
-bool reference_at(const std::vector<StampedPose>& ref, int64_t t, int64_t max_gap, Pose2D& out) {
-  if (ref.empty() || t < ref.front().utime || t > ref.back().utime) return false;
-  const auto it = std::lower_bound(ref.begin(), ref.end(), t, [](const StampedPose& p, int64_t v) { return p.utime < v; });
-  if (it->utime == t) {
-    out = it->pose;
-    return true;
-  }
-  const StampedPose& b = *it;
-  const StampedPose& a = *(it - 1);
-  if (span_us(a.utime, b.utime) > static_cast<double>(max_gap)) return false;
-  out = interpolate(a, b, t);
-  return true;
-}
-}  // namespace
 
 PoseErrorReport pose_error(const std::vector<StampedPose>& estimate, const std::vector<StampedPose>& reference,
                            int64_t max_gap_us) {
   PoseErrorReport r;
+  const PoseBuffer truth = PoseBuffer::from(reference);
   for (const StampedPose& e : estimate) {
-    Pose2D ref;
-    if (!reference_at(reference, e.utime, max_gap_us, ref)) {
+    const auto ref = truth.between(e.utime, max_gap_us);
+    if (!ref) {
       ++r.unmatched;
       continue;
     }
     r.times.push_back(e.utime * 1e-6);
-    r.translation_errors.push_back(distance(e.pose, ref));
-    r.rotation_errors.push_back(std::abs(angle_diff(e.pose.theta, ref.theta)));
+    r.translation_errors.push_back(distance(e.pose, *ref));
+    r.rotation_errors.push_back(std::abs(angle_diff(e.pose.theta, ref->theta)));
   }
   r.translation = error_stats(r.translation_errors);
   r.rotation = error_stats(r.rotation_errors);
@@ -61,10 +48,11 @@ PoseErrorReport pose_error(const std::vector<StampedPose>& estimate, const std::
 
 std::vector<StampedPose> align_first_pose(const std::vector<StampedPose>& trajectory,
                                           const std::vector<StampedPose>& reference, int64_t max_gap_us) {
+  const PoseBuffer truth = PoseBuffer::from(reference);
   for (const StampedPose& e : trajectory) {
-    Pose2D ref;
-    if (!reference_at(reference, e.utime, max_gap_us, ref)) continue;
-    const Pose2D correction = compose(ref, inverse(e.pose));
+    const auto ref = truth.between(e.utime, max_gap_us);
+    if (!ref) continue;
+    const Pose2D correction = compose(*ref, inverse(e.pose));
     std::vector<StampedPose> out;
     out.reserve(trajectory.size());
     for (const StampedPose& p : trajectory) out.push_back({p.utime, compose(correction, p.pose)});
@@ -76,11 +64,12 @@ std::vector<StampedPose> align_first_pose(const std::vector<StampedPose>& trajec
 std::vector<StampedPose> align_least_squares(const std::vector<StampedPose>& trajectory,
                                              const std::vector<StampedPose>& reference, int64_t max_gap_us) {
   std::vector<Point2> a, b;  // estimate, reference
+  const PoseBuffer truth = PoseBuffer::from(reference);
   for (const StampedPose& e : trajectory) {
-    Pose2D ref;
-    if (!reference_at(reference, e.utime, max_gap_us, ref)) continue;
+    const auto ref = truth.between(e.utime, max_gap_us);
+    if (!ref) continue;
     a.push_back({e.pose.x, e.pose.y});
-    b.push_back({ref.x, ref.y});
+    b.push_back({ref->x, ref->y});
   }
   if (a.empty()) return trajectory;
   double ax = 0, ay = 0, bx = 0, by = 0;
@@ -137,19 +126,11 @@ RelationErrorReport relation_error(const std::vector<StampedPose>& estimate, con
                                    double tolerance_s) {
   RelationErrorReport r;
   const auto tol = static_cast<int64_t>(tolerance_s * 1e6);
+  const PoseBuffer poses = PoseBuffer::from(estimate);
   auto lookup = [&](double t, Pose2D& out) {
-    const auto ut = static_cast<int64_t>(std::llround(t * 1e6));
-    auto it = std::lower_bound(estimate.begin(), estimate.end(), ut, [](const StampedPose& p, int64_t v) { return p.utime < v; });
-    double best = INFINITY;
-    for (auto c : {it, it == estimate.begin() ? it : it - 1}) {
-      if (c == estimate.end()) continue;
-      const double d = std::abs(span_us(ut, c->utime));
-      if (d < best) {
-        best = d;
-        out = c->pose;
-      }
-    }
-    return best <= static_cast<double>(tol);
+    const auto p = poses.nearest(static_cast<int64_t>(std::llround(t * 1e6)), tol);
+    if (p) out = *p;
+    return p.has_value();
   };
   std::vector<double> te, re;
   for (const Relation& rel : relations) {

@@ -20,32 +20,6 @@ const char* mode_name(Mode mode) {
   return "invalid";
 }
 
-bool PoseBuffer::add(const StampedPose& p) {
-  if (!std::isfinite(p.pose.x) || !std::isfinite(p.pose.y) || !std::isfinite(p.pose.theta)) return false;
-  if (!poses_.empty() && p.utime <= poses_.back().utime) return false;
-  poses_.push_back(p);
-  while (poses_.size() > capacity_) poses_.pop_front();
-  return true;
-}
-
-std::optional<Pose2D> PoseBuffer::at(int64_t t, int64_t max_gap_us) const {
-  if (poses_.empty()) return std::nullopt;
-  if (t <= poses_.front().utime) {
-    if (span_us(t, poses_.front().utime) > static_cast<double>(max_gap_us)) return std::nullopt;
-    return poses_.front().pose;
-  }
-  if (t >= poses_.back().utime) {
-    if (span_us(poses_.back().utime, t) > static_cast<double>(max_gap_us)) return std::nullopt;
-    return poses_.back().pose;
-  }
-  const auto it = std::lower_bound(poses_.begin(), poses_.end(), t,
-                                   [](const StampedPose& p, int64_t v) { return p.utime < v; });
-  const StampedPose& b = *it;
-  const StampedPose& a = *(it - 1);
-  if (span_us(a.utime, b.utime) > 2.0 * static_cast<double>(max_gap_us)) return std::nullopt;
-  return interpolate(a, b, t);
-}
-
 void validate(const SlamParams& p) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("slam parameter " + what); };
   const auto& m = p.mapping;

@@ -24,6 +24,7 @@
 #include "slam/laser_scan.hpp"
 #include "slam/mapping.hpp"
 #include "slam/particle_filter.hpp"
+#include "common/pose_buffer.hpp"
 #include "slam/loop_closure.hpp"
 #include "slam/scan_matcher.hpp"
 #include "slam/sensor_model.hpp"
@@ -33,24 +34,6 @@ namespace botlab::slam {
 
 enum class Mode : int { kInvalid = -1, kMappingOnly = 0, kActionOnly = 1, kLocalizationOnly = 2, kFullSlam = 3, kIdle = 99 };
 const char* mode_name(Mode mode);
-
-/// A time-ordered pose buffer with interpolation. Out-of-order and duplicate stamps are refused.
-class PoseBuffer {
- public:
-  explicit PoseBuffer(size_t capacity = 20000) : capacity_(capacity) {}
-  /// False (and nothing stored) for a stamp not after the newest one or a non-finite pose.
-  bool add(const StampedPose& pose);
-  /// The pose at t, interpolated; nullopt if t is outside the buffer by more than max_gap_us.
-  std::optional<Pose2D> at(int64_t t, int64_t max_gap_us) const;
-  bool empty() const { return poses_.empty(); }
-  int64_t newest() const { return poses_.empty() ? INT64_MIN : poses_.back().utime; }
-  void clear() { poses_.clear(); }
-  size_t size() const { return poses_.size(); }
-
- private:
-  size_t capacity_;
-  std::deque<StampedPose> poses_;
-};
 
 struct SlamCounters {
   int64_t scans = 0;            // scans received

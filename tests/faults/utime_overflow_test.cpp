@@ -58,12 +58,12 @@ TEST(UtimeOverflow, MotionNodeOdometryAtExtremeStamps) {
 }
 
 TEST(UtimeOverflow, PoseBufferFarQueriesAreOutsideTheBuffer) {
-  slam::PoseBuffer buf;
+  PoseBuffer buf;
   ASSERT_TRUE(buf.add({7'000'000'000'000'000'000, {1.0, 0.0, 0.0}}));
   // front - t overflows without care and wraps negative, "within the gap".
   EXPECT_FALSE(buf.at(-7'000'000'000'000'000'000, 100'000).has_value());
   EXPECT_FALSE(buf.at(kMin, 100'000).has_value());
-  slam::PoseBuffer low;
+  PoseBuffer low;
   ASSERT_TRUE(low.add({-7'000'000'000'000'000'000, {1.0, 0.0, 0.0}}));
   EXPECT_FALSE(low.at(7'000'000'000'000'000'000, 100'000).has_value());
   EXPECT_FALSE(low.at(kMax, 100'000).has_value());

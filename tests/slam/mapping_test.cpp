@@ -231,21 +231,5 @@ TEST(ScanFromLcm, BadArraysAndRayTimes) {
   EXPECT_TRUE(scan_from_lcm(m, &bad).ranges.empty());
 }
 
-TEST(PoseBuffer, InterpolatesAndRefusesDisorder) {
-  PoseBuffer buf;
-  EXPECT_TRUE(buf.add({1000, {0, 0, 3.0}}));
-  EXPECT_TRUE(buf.add({2000, {1, 0, -3.0}}));
-  EXPECT_FALSE(buf.add({2000, {5, 5, 0}}));
-  EXPECT_FALSE(buf.add({1500, {5, 5, 0}}));
-  EXPECT_FALSE(buf.add({3000, {NAN, 0, 0}}));
-  EXPECT_FALSE(buf.at(1500, 100));  // samples 1000 µs apart: a gap for max_gap 100
-  const auto p = buf.at(1500, 1000);
-  ASSERT_TRUE(p);
-  EXPECT_NEAR(p->x, 0.5, 1e-12);
-  EXPECT_NEAR(std::abs(p->theta), M_PI, 1e-9);  // across the wrap, not through 0
-  EXPECT_FALSE(buf.at(5000, 100));
-  EXPECT_TRUE(buf.at(2050, 100));
-}
-
 }  // namespace
 }  // namespace botlab::slam

@@ -27,6 +27,7 @@
 #include "common/lcm_log.hpp"
 #include "common/map_file.hpp"
 #include "common/params.hpp"
+#include "common/pose_buffer.hpp"
 #include "common/robot_model.hpp"
 #include "common/time.hpp"
 #include "slam/checkpoint.hpp"
@@ -143,10 +144,7 @@ int run_replay(const Options& o, const SlamParams& params, const std::optional<O
       std::fprintf(stderr, "mbot_slam: --initial-pose-from-truth: the log has no %s\n", channels::kTruePose);
       return 2;
     }
-    std::optional<Pose2D> p;
-    for (size_t i = 1; i < truth.size() && !p; ++i) {
-      if (truth[i].utime >= first_lidar) p = interpolate(truth[i - 1], truth[i], first_lidar);
-    }
+    const auto p = PoseBuffer::from(truth).between(first_lidar);
     runner.slam().set_initial_pose(p ? *p : truth.front().pose);
   }
   bool switched = false;
@@ -294,15 +292,10 @@ int run_replay(const Options& o, const SlamParams& params, const std::optional<O
                            {"utime", r.utime},
                            {"pose", {r.pose.x, r.pose.y, r.pose.theta}}};
     // Ground truth at the moment of convergence, when the log has it.
-    if (r.converged && truth.size() > 1) {
-      for (size_t i = 1; i < truth.size(); ++i) {
-        if (truth[i].utime < r.utime) continue;
-        const Pose2D t = interpolate(truth[i - 1], truth[i], r.utime);
-        j["relocalization"]["truth"] = {t.x, t.y, t.theta};
-        j["relocalization"]["error_m"] = distance(t, r.pose);
-        j["relocalization"]["error_deg"] = std::abs(angle_diff(t.theta, r.pose.theta)) * 180.0 / M_PI;
-        break;
-      }
+    if (const auto t = r.converged ? PoseBuffer::from(truth).between(r.utime) : std::nullopt) {
+      j["relocalization"]["truth"] = {t->x, t->y, t->theta};
+      j["relocalization"]["error_m"] = distance(*t, r.pose);
+      j["relocalization"]["error_deg"] = std::abs(angle_diff(t->theta, r.pose.theta)) * 180.0 / M_PI;
     }
   }
   write_text(out / "report.json", j.dump(2) + "\n");

@@ -6,6 +6,12 @@ botlab_library(botlab_slam
   PUBLIC_DEPS botlab_common
   PRIVATE_DEPS Ceres::ceres)
 
-botlab_executable(mbot_slam SOURCES apps/mbot_slam_main.cpp DEPS botlab_slam botlab_viz nlohmann_json::nlohmann_json)
+# Offline replay of a log through SLAM with its outputs (map, pictures, trajectory, report.json).
+botlab_library(botlab_slam_replay
+  SOURCES replay.cpp
+  PUBLIC_DEPS botlab_slam
+  PRIVATE_DEPS botlab_viz nlohmann_json::nlohmann_json)
+
+botlab_executable(mbot_slam SOURCES apps/mbot_slam_main.cpp DEPS botlab_slam botlab_slam_replay)
 botlab_executable(slam_reset SOURCES apps/slam_reset_main.cpp DEPS botlab_common)
 botlab_executable(slam_eval SOURCES apps/slam_eval_main.cpp DEPS botlab_slam botlab_viz nlohmann_json::nlohmann_json)

@@ -10,6 +10,8 @@ botlab_add_test(slam_test
   DEPS slam_test_support
   LABEL unit)
 
+botlab_add_test(slam_replay_test SOURCES replay_test.cpp DEPS slam_test_support botlab_slam_replay nlohmann_json::nlohmann_json LABEL unit)
+
 botlab_add_test(slam_logs_test SOURCES slam_logs_test.cpp DEPS nlohmann_json::nlohmann_json LABEL integration TIMEOUT 600)
 add_dependencies(slam_logs_test mbot_slam slam_eval carmen2lcm)
 

@@ -12,7 +12,7 @@ botlab_library(botlab_firmware
 # Motors, wheels, encoders and IMU of the MBot Classic (also used by sim/).
 botlab_library(botlab_plant
   SOURCES plant/rng.cpp plant/plant.cpp
-  PUBLIC_DEPS botlab_firmware
+  PUBLIC_DEPS botlab_firmware botlab_random
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
 
 # Pico <-> host serial framing and payload packing (portable).

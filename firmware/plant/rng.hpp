@@ -1,25 +1,21 @@
 #pragma once
-// A small seeded random number generator (xoshiro256** seeded by splitmix64, Box-Muller normals)
-// whose sequence is the same on every platform and standard library, so a plant run is exactly
-// reproducible from its seed.
+// The plant's random numbers: botlab's transforms (common/random.hpp) on a xoshiro256** engine
+// seeded by splitmix64. Its stream is what the committed simulator logs hold, so it stays.
 #include <cstdint>
+
+#include "common/random.hpp"
 
 namespace botlab::plant {
 
-class Rng {
+class Xoshiro256 {
  public:
-  explicit Rng(uint64_t seed = 1);
-  uint64_t next_u64();
-  /// Uniform in [0, 1).
-  double uniform();
-  /// Standard normal N(0, 1).
-  double normal();
-  double normal(double mean, double stddev) { return mean + stddev * normal(); }
+  explicit Xoshiro256(uint64_t seed);
+  uint64_t operator()();
 
  private:
   uint64_t s_[4];
-  bool has_spare_ = false;
-  double spare_ = 0.0;
 };
+
+using Rng = BasicRng<Xoshiro256>;
 
 }  // namespace botlab::plant

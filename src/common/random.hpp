@@ -1,20 +1,26 @@
 #pragma once
-// botlab's one random number generator: std::mt19937_64 (whose output sequence the C++ standard
-// fixes) with our own uniform, integer and normal transforms, so that a seed gives the same
-// numbers with every standard library and compiler. std::normal_distribution and the other
-// std:: distributions are not used: their algorithms are unspecified, so a replay or a simulation
-// would differ between toolchains. Header-only and free of other dependencies. (The firmware's
-// plant keeps its own portable generator, firmware/plant/rng.hpp, a xoshiro256**: the committed
-// simulator logs are its stream, and logs/ must regenerate identically.)
+// botlab's random numbers: our own uniform, integer and normal transforms over a seeded engine,
+// so that a seed gives the same numbers with every standard library and compiler.
+// std::normal_distribution and the other std:: distributions are not used: their algorithms are
+// unspecified, so a replay or a simulation would differ between toolchains. Header-only and free
+// of other dependencies.
+// - botlab::Rng, on std::mt19937_64 (whose sequence the C++ standard fixes): SLAM, the simulator,
+//   the tools and the tests' data.
+// - the firmware's plant runs the same transforms on a xoshiro256** engine
+//   (firmware/plant/rng.hpp): the committed simulator logs are that stream, and logs/ must
+//   regenerate identically.
 #include <cmath>
 #include <cstdint>
 #include <random>
 
 namespace botlab {
 
-class Rng {
+/// The transforms over any engine whose operator() returns 64 random bits and that is seeded by
+/// a uint64_t.
+template <class Engine>
+class BasicRng {
  public:
-  explicit Rng(uint64_t seed = 1) : engine_(seed) {}
+  explicit BasicRng(uint64_t seed = 1) : engine_(seed) {}
 
   /// 64 random bits.
   uint64_t next_u64() { return engine_(); }
@@ -46,9 +52,11 @@ class Rng {
   uint64_t split() { return engine_(); }
 
  private:
-  std::mt19937_64 engine_;
+  Engine engine_;
   bool have_spare_ = false;
   double spare_ = 0.0;
 };
+
+using Rng = BasicRng<std::mt19937_64>;
 
 }  // namespace botlab

@@ -1,19 +1,22 @@
 #include "slam/loop_closure.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+
+#include "common/time.hpp"
 
 namespace botlab::slam {
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 Point2 transform(const Pose2D& p, const Point2& q) {
   const double c = std::cos(p.theta), s = std::sin(p.theta);
   return {p.x + c * q.x - s * q.y, p.y + s * q.x + c * q.y};
+}
+
+/// Appends `rays` moved by `p` (into a node's frame, or out of it into the world) to `out`.
+void append_transformed(const Pose2D& p, const std::vector<AdjustedRay>& rays, std::vector<AdjustedRay>& out) {
+  out.reserve(out.size() + rays.size());
+  for (const AdjustedRay& r : rays) out.push_back({transform(p, r.origin), transform(p, r.end), r.hit});
 }
 
 }  // namespace
@@ -33,22 +36,20 @@ void ScanGraph::clear() {
 ScanMatchResult ScanGraph::match_submap(const std::vector<size_t>& members, const std::vector<Point2>& points,
                                         const Pose2D& initial, double window_xy, double window_theta) {
   // The members' points in the world, drawn as obstacles into a grid around them and the scan.
-  double x0 = initial.x, x1 = initial.x, y0 = initial.y, y1 = initial.y;
-  size_t count = 0;
-  for (size_t m : members) {
-    const Pose2D& p = graph_.nodes()[m];
-    for (const Point2& q : nodes_[m].points) {
-      const Point2 w = transform(p, q);
-      x0 = std::min(x0, w.x);
-      x1 = std::max(x1, w.x);
-      y0 = std::min(y0, w.y);
-      y1 = std::max(y1, w.y);
-      ++count;
-    }
-  }
   ScanMatchResult none;
   none.pose = initial;
-  if (count == 0 || points.empty()) return none;
+  submap_points_.clear();
+  for (size_t m : members) {
+    for (const Point2& q : nodes_[m].points) submap_points_.push_back(transform(graph_.nodes()[m], q));
+  }
+  if (submap_points_.empty() || points.empty()) return none;
+  double x0 = initial.x, x1 = initial.x, y0 = initial.y, y1 = initial.y;
+  for (const Point2& w : submap_points_) {
+    x0 = std::min(x0, w.x);
+    x1 = std::max(x1, w.x);
+    y0 = std::min(y0, w.y);
+    y1 = std::max(y1, w.y);
+  }
   const double margin = (search_range_ + 2) * res_ + window_xy;
   const int w = static_cast<int>(std::ceil((x1 - x0 + 2 * margin) / res_));
   const int h = static_cast<int>(std::ceil((y1 - y0 + 2 * margin) / res_));
@@ -59,13 +60,9 @@ ScanMatchResult ScanGraph::match_submap(const std::vector<size_t>& members, cons
   } else {
     std::fill(submap_.cells().begin(), submap_.cells().end(), int8_t{0});
   }
-  for (size_t m : members) {
-    const Pose2D& p = graph_.nodes()[m];
-    for (const Point2& q : nodes_[m].points) {
-      const Point2 wpt = transform(p, q);
-      const Cell c = submap_.world_to_cell(wpt.x, wpt.y);
-      if (submap_.in_bounds(c)) submap_(c.x, c.y) = 100;
-    }
+  for (const Point2& wpt : submap_points_) {
+    const Cell c = submap_.world_to_cell(wpt.x, wpt.y);
+    if (submap_.in_bounds(c)) submap_(c.x, c.y) = 100;
   }
   field_.compute(submap_, 50, search_range_);
   ScanMatcherConfig cfg = matcher_config_;
@@ -80,11 +77,9 @@ bool ScanGraph::add_node(int64_t utime, const Pose2D& front_pose, const std::vec
   const size_t i = nodes_.size();
   Node node;
   node.utime = utime;
-  const Pose2D to_node = inverse(front_pose);
-  node.rays.reserve(world_rays.size());
-  for (const AdjustedRay& r : world_rays) {
-    node.rays.push_back({transform(to_node, r.origin), transform(to_node, r.end), r.hit});
-    if (r.hit) node.points.push_back(node.rays.back().end);
+  append_transformed(inverse(front_pose), world_rays, node.rays);
+  for (const AdjustedRay& r : node.rays) {
+    if (r.hit) node.points.push_back(r.end);
   }
   Pose2D initial = front_pose;
   if (i > 0) {
@@ -100,7 +95,7 @@ bool ScanGraph::add_node(int64_t utime, const Pose2D& front_pose, const std::vec
     return false;
   }
   // The chain edge: the scan against the few nodes before it.
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch chain_watch;
   std::vector<size_t> members;
   for (size_t k = i - std::min(i, static_cast<size_t>(std::max(1, params_.chain_submap_nodes))); k < i; ++k) members.push_back(k);
   const ScanMatchResult m = match_submap(members, nodes_[i].points, initial, params_.chain_window_xy, params_.chain_window_theta);
@@ -114,14 +109,14 @@ bool ScanGraph::add_node(int64_t utime, const Pose2D& front_pose, const std::vec
   graph_.add_node(pose);
   graph_.add_edge({static_cast<int>(i - 1), static_cast<int>(i), relative(graph_.nodes()[i - 1], pose),
                    params_.chain_sigma_xy, params_.chain_sigma_theta, false});
-  counters_.chain_seconds += seconds_since(t0);
+  counters_.chain_seconds += chain_watch.elapsed_seconds();
   if (params_.loop_every <= 0 || i % static_cast<size_t>(params_.loop_every) != 0) return false;
   if (!search_loops(i)) return false;
-  const auto t1 = std::chrono::steady_clock::now();
+  const Stopwatch optimise_watch;
   PoseGraphOptions options;
   options.huber_scale = params_.huber_scale;
   const PoseGraphSummary s = graph_.optimize(options);
-  counters_.optimise_seconds += seconds_since(t1);
+  counters_.optimise_seconds += optimise_watch.elapsed_seconds();
   ++counters_.optimisations;
   if (!s.usable || s.max_shift <= params_.rerender_shift) return false;
   ++counters_.rerenders;
@@ -129,7 +124,7 @@ bool ScanGraph::add_node(int64_t utime, const Pose2D& front_pose, const std::vec
 }
 
 bool ScanGraph::search_loops(size_t i) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   ++counters_.loop_searches;
   const Pose2D& here = graph_.nodes()[i];
   struct Candidate {
@@ -165,17 +160,14 @@ bool ScanGraph::search_loops(size_t i) {
     ++counters_.loop_closures;
     closed = true;
   }
-  counters_.loop_seconds += seconds_since(t0);
+  counters_.loop_seconds += watch.elapsed_seconds();
   return closed;
 }
 
 void ScanGraph::add_rays(const std::vector<AdjustedRay>& world_rays) {
   if (nodes_.empty()) return;
-  auto& rays = nodes_.back().rays;
   // The rays were mapped at the front end's pose: into the node's frame through that pose.
-  const Pose2D to_node = inverse(front_prev_);
-  rays.reserve(rays.size() + world_rays.size());
-  for (const AdjustedRay& r : world_rays) rays.push_back({transform(to_node, r.origin), transform(to_node, r.end), r.hit});
+  append_transformed(inverse(front_prev_), world_rays, nodes_.back().rays);
 }
 
 std::vector<StampedPose> ScanGraph::trajectory() const {
@@ -188,9 +180,7 @@ std::vector<StampedPose> ScanGraph::trajectory() const {
 void ScanGraph::rays_in_world(size_t node, std::vector<AdjustedRay>& out) const {
   out.clear();
   if (node >= nodes_.size()) return;
-  const Pose2D& p = graph_.nodes()[node];
-  out.reserve(nodes_[node].rays.size());
-  for (const AdjustedRay& r : nodes_[node].rays) out.push_back({transform(p, r.origin), transform(p, r.end), r.hit});
+  append_transformed(graph_.nodes()[node], nodes_[node].rays, out);
 }
 
 Pose2D ScanGraph::correction(const Pose2D& front_pose) const {

@@ -81,6 +81,7 @@ class ScanGraph {
   PoseGraph graph_;
   std::vector<Node> nodes_;
   Pose2D front_prev_;        // the front end's pose at the newest node
+  std::vector<Point2> submap_points_;  // scratch: a submap's points in the world
   OccupancyGrid submap_;
   ObstacleDistanceField field_;
   ScanGraphCounters counters_;

@@ -84,21 +84,18 @@ PoseGraphSummary PoseGraph::optimize(const PoseGraphOptions& options) {
   out.iterations = static_cast<int>(summary.iterations.size());
   out.initial_cost = summary.initial_cost;
   out.final_cost = summary.final_cost;
-  if (out.usable) {
-    for (size_t i = 0; i < nodes_.size(); ++i) {
-      const Pose2D p{x[i][0], x[i][1], wrap_angle(x[i][2])};
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) {
-        out.usable = false;
-        break;
-      }
-    }
+  std::vector<Pose2D> solved;
+  solved.reserve(nodes_.size());
+  for (const auto& v : x) {
+    solved.push_back({v[0], v[1], wrap_angle(v[2])});
+    const Pose2D& p = solved.back();
+    out.usable = out.usable && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta);
   }
   if (out.usable) {
     for (size_t i = 0; i < nodes_.size(); ++i) {
-      const Pose2D p{x[i][0], x[i][1], wrap_angle(x[i][2])};
-      out.max_shift = std::max(out.max_shift, std::hypot(p.x - nodes_[i].x, p.y - nodes_[i].y));
-      nodes_[i] = p;
+      out.max_shift = std::max(out.max_shift, std::hypot(solved[i].x - nodes_[i].x, solved[i].y - nodes_[i].y));
     }
+    nodes_ = std::move(solved);
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -20,6 +20,22 @@ const char* mode_name(Mode mode) {
   return "invalid";
 }
 
+namespace {
+
+ScanMatcherConfig matcher_config(const ScanMatchParams& m) {
+  return {m.window_xy, m.window_theta, 0.0, m.levels, m.sigma, m.min_score, m.refine_iterations,
+          m.min_information_ratio, m.jump_margin};
+}
+
+/// How often the first scan of a new map is integrated (mapping.anchor_first_scan): enough hits
+/// for its walls to be obstacles for the sensor model.
+int anchor_repeats(const SlamParams& p) {
+  if (!p.mapping.anchor_first_scan) return 1;
+  return std::max(1, p.sensor.occupied_threshold / std::max(1, p.mapping.hit_odds) + 1);
+}
+
+}  // namespace
+
 void validate(const SlamParams& p) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("slam parameter " + what); };
   const auto& m = p.mapping;
@@ -77,15 +93,9 @@ SlamSystem::SlamSystem(const SlamParams& params, Mode mode)
       action_(params.action),
       sensor_(params.sensor, params.mapping, {params.lidar_offset_x, params.lidar_offset_y, params.lidar_offset_yaw}),
       filter_(params.filter),
-      matcher_(ScanMatcherConfig{params.scan_match.window_xy, params.scan_match.window_theta, 0.0,
-                                 params.scan_match.levels, params.scan_match.sigma, params.scan_match.min_score,
-                                 params.scan_match.refine_iterations, params.scan_match.min_information_ratio,
-                                 params.scan_match.jump_margin}),
-      graph_(params.pose_graph,
-             ScanMatcherConfig{params.scan_match.window_xy, params.scan_match.window_theta, 0.0, params.scan_match.levels,
-                               params.scan_match.sigma, params.scan_match.min_score, params.scan_match.refine_iterations,
-                               params.scan_match.min_information_ratio, 0.0},
-             params.mapping.meters_per_cell, params.sensor.search_range),
+      matcher_(matcher_config(params.scan_match)),
+      graph_(params.pose_graph, matcher_config(params.scan_match), params.mapping.meters_per_cell,
+             params.sensor.search_range),
       odometry_gate_(params.max_clock_jump, params.clock_jump_confirmations),
       external_gate_(params.max_clock_jump, params.clock_jump_confirmations),
       scan_gate_(params.max_clock_jump, params.clock_jump_confirmations) {
@@ -213,10 +223,7 @@ void SlamSystem::start_filter(const Pose2D& pose) {
 void SlamSystem::map_scan(const LaserScan& scan, const StampedPose& prev, const StampedPose& cur) {
   if (map_fixed_ && mode_ != Mode::kFullSlam) return;
   if (mode_ == Mode::kLocalizationOnly) return;
-  int repeats = 1;
-  if (map_new_ && mode_ == Mode::kFullSlam && params_.mapping.anchor_first_scan) {
-    repeats = std::max(1, params_.sensor.occupied_threshold / std::max(1, params_.mapping.hit_odds) + 1);
-  }
+  const int repeats = map_new_ && mode_ == Mode::kFullSlam ? anchor_repeats(params_) : 1;
   map_new_ = false;
   bool grew = false;
   for (int i = 0; i < repeats; ++i) {
@@ -489,12 +496,9 @@ void SlamSystem::redraw_map_from_graph() {
   OccupancyGrid fresh(map_.width(), map_.height(), map_.meters_per_cell(), map_.origin_x(), map_.origin_y(), 0);
   Mapper drawer(params_.mapping, {params_.lidar_offset_x, params_.lidar_offset_y, params_.lidar_offset_yaw});
   std::vector<AdjustedRay> rays;
-  const int anchor = params_.mapping.anchor_first_scan
-                         ? std::max(1, params_.sensor.occupied_threshold / std::max(1, params_.mapping.hit_odds) + 1)
-                         : 1;
   for (size_t k = 0; k < graph_.size(); ++k) {
     graph_.rays_in_world(k, rays);
-    for (int r = 0; r < (k == 0 ? anchor : 1); ++r) drawer.add_rays(fresh, rays);
+    for (int r = 0; r < (k == 0 ? anchor_repeats(params_) : 1); ++r) drawer.add_rays(fresh, rays);
   }
   map_ = std::move(fresh);
   set_fields();

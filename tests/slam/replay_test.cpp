@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/channels.hpp"
+#include "common/conversions.hpp"
 #include "common/lcm_log.hpp"
 #include "slam/replay.hpp"
 #include "synthetic_world.hpp"
@@ -21,14 +22,7 @@ fs::path temp(const std::string& name) {
   return fs::temp_directory_path() / ("botlab_replay_" + name + "_" + std::to_string(getpid()));
 }
 
-mbot_lcm_msgs::pose2D_t to_msg(const StampedPose& p) {
-  mbot_lcm_msgs::pose2D_t m;
-  m.utime = p.utime;
-  m.x = static_cast<float>(p.pose.x);
-  m.y = static_cast<float>(p.pose.y);
-  m.theta = static_cast<float>(p.pose.theta);
-  return m;
-}
+mbot_lcm_msgs::pose2D_t to_msg(const StampedPose& p) { return to_lcm(p.pose, p.utime); }
 
 /// The synthetic room's log as an LCM log: odometry, TRUE_POSE and LIDAR in time order (or only
 /// some of them).

@@ -407,11 +407,6 @@ TEST(SlamSystem, RelocalizationConvergesWhileTheRobotStandsStill) {
   expect_relocalizes(slam, world, log);
 }
 
-}  // namespace
-}  // namespace botlab::slam
-
-namespace botlab::slam {
-namespace {
 
 TEST(SlamSystem, FullSlamWithThePoseGraphTracksAndItsMapIsDrawnFromTheGraph) {
   // pose_graph.enabled: every filter update is a node; the stadium loop driven past its start
@@ -446,11 +441,6 @@ TEST(SlamSystem, FullSlamWithThePoseGraphTracksAndItsMapIsDrawnFromTheGraph) {
   EXPECT_EQ(b.scan_graph().size(), 0u);
 }
 
-}  // namespace
-}  // namespace botlab::slam
-
-namespace botlab::slam {
-namespace {
 
 TEST(SlamSystem, WithoutAGivenStartSlamStartsAtTheOdometryPoseAndPlacesTheNewMapAroundIt) {
   // The map frame is the odometry frame: odometry that reads (500, -300, 0.7) at the start (a

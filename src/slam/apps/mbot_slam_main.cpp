@@ -40,13 +40,12 @@ void on_signal(int) { g_stop = true; }
 struct Options {
   bool mapping_only = false, action_only = false, localization_only = false;
   bool random_initial_pos = false, listen_for_mode = false;
-  std::string map_file, replay_log, output_dir = "out/slam", lcm_url, save_map, pose_channel = "auto";
+  std::string map_file, lcm_url, save_map, pose_channel = "auto";
   std::string initial_pose_text, relocalization_file, state_dir;
   double checkpoint_period = 2.0;
-  bool initial_pose_from_truth = false, continue_in_slam = false, quiet = false, relocalize_on_reset = false;
-  int particles_every = 0;
-  double skip_seconds = 0.0;
+  bool continue_in_slam = false, relocalize_on_reset = false;
   std::optional<int> num_particles, hit_odds, miss_odds;
+  ReplayOptions replay;  // --replay LOG and the options only a replay uses
 };
 
 Mode mode_of(const Options& o) {
@@ -179,10 +178,10 @@ int main(int argc, char** argv) {
   app.add_option("--miss-odds", o.miss_odds, "log-odds removed along a ray (default 2)");
   app.add_flag("--random-initial-pos", o.random_initial_pos, "relocalize: start with particles over the map's free space");
   app.add_flag("--listen-for-mode", o.listen_for_mode, "stay idle until MBOT_SYSTEM_RESET sets a mode");
-  app.add_option("--replay", o.replay_log, "process this LCM log offline, deterministically, as fast as possible");
-  app.add_option("--output-dir", o.output_dir, "replay output directory (map.map, map.png, trajectory.tum, report.json)");
+  app.add_option("--replay", o.replay.log, "process this LCM log offline, deterministically, as fast as possible");
+  app.add_option("--output-dir", o.replay.output_dir, "replay output directory (map.map, map.png, trajectory.tum, report.json)");
   app.add_option("--initial-pose", o.initial_pose_text, "initial pose 'x,y,theta' (default: the odometry pose at the first scan)");
-  app.add_flag("--initial-pose-from-truth", o.initial_pose_from_truth, "replay: start at TRUE_POSE at the first scan");
+  app.add_flag("--initial-pose-from-truth", o.replay.initial_pose_from_truth, "replay: start at TRUE_POSE at the first scan");
   app.add_option("--pose-channel", o.pose_channel, "mapping-only pose source: SLAM_POSE, TRUE_POSE or auto");
   app.add_option("--save-map", o.save_map, "live: save the map here on exit");
   app.add_option("--state-dir", o.state_dir,
@@ -194,9 +193,9 @@ int main(int argc, char** argv) {
                "an MBOT_SYSTEM_RESET to localization_only without retain_pose relocalizes globally on the map "
                "(the map file given, or the map built so far) instead of starting at the odometry pose");
   app.add_flag("--continue-in-slam", o.continue_in_slam, "after relocalization switch to full SLAM (default: localization)");
-  app.add_option("--particles-every", o.particles_every, "replay: keep the particles every n-th update (particles.txt)");
-  app.add_option("--skip-seconds", o.skip_seconds, "replay: ignore the first S seconds of the log")->check(botlab::cli::NonNegativeNumber);
-  app.add_flag("--quiet", o.quiet, "no progress or summary output");
+  app.add_option("--particles-every", o.replay.particles_every, "replay: keep the particles every n-th update (particles.txt)");
+  app.add_option("--skip-seconds", o.replay.skip_seconds, "replay: ignore the first S seconds of the log")->check(botlab::cli::NonNegativeNumber);
+  app.add_flag("--quiet", o.replay.quiet, "no progress or summary output");
   if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     if (!binder.apply()) return 0;
@@ -219,20 +218,15 @@ int main(int argc, char** argv) {
       spdlog::error("mbot_slam: --random-initial-pos needs --map FILE");
       return 2;
     }
-    if (!o.replay_log.empty()) {
-      ReplayOptions r;
-      r.log = o.replay_log;
-      r.output_dir = o.output_dir;
+    if (!o.replay.log.empty()) {
+      // What live and replay share.
+      ReplayOptions r = o.replay;
       r.mode = mode_of(o);
       r.pose_channel = o.pose_channel;
       if (!o.initial_pose_text.empty()) r.initial_pose = parse_pose(o.initial_pose_text);
-      r.initial_pose_from_truth = o.initial_pose_from_truth;
       r.random_initial_pos = o.random_initial_pos;
       r.continue_in_slam = o.continue_in_slam;
       r.relocalization_file = o.relocalization_file;
-      r.particles_every = o.particles_every;
-      r.skip_seconds = o.skip_seconds;
-      r.quiet = o.quiet;
       return replay_log(r, params, map);
     }
     return run_live(o, params, map);

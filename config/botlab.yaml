@@ -298,6 +298,8 @@ slam:
     draw_sigma_theta: 0.002
     proposal_sigma_xy: 0.01
     proposal_sigma_theta: 0.005
+    max_correction_xy: 0.02
+    free_correction_gain: 0.05
   # Pose graph with loop closure (slam/loop_closure.hpp); off: measured worse on the MBot logs.
   pose_graph:
     enabled: false

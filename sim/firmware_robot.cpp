@@ -19,9 +19,13 @@ FirmwareRobot::FirmwareRobot(const plant::PlantParams& plant_params, const firmw
 }
 
 void FirmwareRobot::step(double dt) {
+  // The plant runs the interval on the duties of the last tick; the tick that ends it reads the
+  // sensors at its own clock (t + dt), so every stamp the firmware puts on its telemetry is the
+  // time its sample was taken. Reading them before the advance made odometry one step (4.5 ms)
+  // late against the lidar and TRUE_POSE, a heading error proportional to the turn rate.
+  plant_.advance(dt);
   const firmware::HardwareOutputs out = firmware_.step(plant_.hardware_inputs(), dt);
   plant_.set_duty(out.duty);
-  plant_.advance(dt);
   const firmware::Telemetry& t = firmware_.telemetry();
   telemetry_.valid = t.valid;
   if (t.valid) {

@@ -3,7 +3,8 @@
 // step, driving the motor/encoder/IMU plant (firmware/plant: Table II motors with static
 // friction, slip growing with wheel acceleration, 3744-tick encoders, 200 Hz IMU with gyro noise
 // and bias random walk). The plant's pose is the exact ground truth, placed at the start pose.
-// Per step: read the plant's sensors, run one firmware tick, apply its duties, advance the plant.
+// Per step: advance the plant on the last duties, read its sensors, run one firmware tick (its
+// clock now at the end of the step), apply the new duties.
 #include <memory>
 
 #include "firmware/control/firmware.hpp"

@@ -135,18 +135,20 @@ int main(int argc, char** argv) {
   int64_t last_us = monotonic_us();
   const int64_t start_us = last_us;
   while (!g_stop) {
-    // Host -> Pico bytes.
+    // One control tick with the measured interval.
+    const int64_t now_us = monotonic_us();
+    const double dt = static_cast<double>(now_us - last_us) * 1e-6;
+    last_us = now_us;
+    const std::size_t n = pico.tick(dt, tx, sizeof tx);
+    // Host -> Pico bytes, after the tick: the firmware's clock is now the time they are read at,
+    // as the Pico's free-running clock would be (a timesync read against the previous tick's
+    // clock would make every telemetry stamp late by the time since that tick).
     for (;;) {
       const ssize_t r = ::read(pty.master_fd(), rx, sizeof rx);
       if (r <= 0) break;
       pico.receive(rx, static_cast<std::size_t>(r));
     }
-    // One control tick with the measured interval.
-    const int64_t now_us = monotonic_us();
-    const double dt = static_cast<double>(now_us - last_us) * 1e-6;
-    last_us = now_us;
     // Pico -> host bytes: this tick's telemetry, then any injected garbage.
-    const std::size_t n = pico.tick(dt, tx, sizeof tx);
     if (n > 0) {
       if (pending.size() + n + 256 > kMaxPending) {
         ++bursts_dropped;

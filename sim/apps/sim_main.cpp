@@ -95,7 +95,8 @@ int main(int argc, char** argv) {
     bus.subscribe<mbot_lcm_msgs::pose2D_t>(channels::kSimTeleport,
                                            [&](const mbot_lcm_msgs::pose2D_t& m) { teleport = Pose2D{m.x, m.y, m.theta}; });
 
-    const int64_t mono_start = monotonic_us();
+    // Simulated time t runs at wall time t: both clocks are read at one instant.
+    const int64_t mono_start = monotonic_us() - (now_utime() - sim_params.start_utime);
     uint8_t rx[4096];
     uint8_t tx[protocol::FirmwareLink::kMaxTelemetryBytes];
     int64_t late_steps = 0;
@@ -108,6 +109,10 @@ int main(int argc, char** argv) {
       } else if (wait < -20000) {
         ++late_steps;  // more than 20 ms behind the wall clock
       }
+      // The step first: the firmware's clock then reads the wall clock's time, so a timesync that
+      // arrived during the step sets the offset the way the Pico's free-running clock would (to
+      // within the step), and commands take effect at the next tick.
+      const sim::StepOutput out = core.step();
       for (std::size_t n; (n = pty.read_some(rx, sizeof rx)) > 0;) link.receive(rx, n);
       bus.handle_timeout(0);
       if (teleport) {
@@ -120,7 +125,6 @@ int main(int argc, char** argv) {
         }
         teleport.reset();
       }
-      const sim::StepOutput out = core.step();
       const std::size_t n = link.encode_telemetry(tx, sizeof tx);
       if (n > 0) pty.write_all(tx, n);
       for (const auto& scan : out.scans) bus.publish(channels::kLidar, scan);

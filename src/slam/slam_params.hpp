@@ -183,6 +183,15 @@ struct ScanMatchParams {
   double draw_sigma_theta = 0.002;  // rad
   double proposal_sigma_xy = 0.01;
   double proposal_sigma_theta = 0.005;
+  // Per update, a match moves the predicted position by at most max_correction_xy unless its
+  // score beats the prediction's by free_correction_gain: a flat score landscape (a few far
+  // walls, their range noise as wide as the likelihood) lets the match wander along it by
+  // centimetres a scan, while a real error of the odometry (slip, a wheel spinning against a wall)
+  // soon costs the prediction more than that and is corrected at once.
+  // Measured on the 41 m building (filter seeds 1-4): RMS 8.7-23.7 cm without, 6.1-13.1 cm with;
+  // logs/drive_maze unchanged (its largest correction is 1.4 cm).
+  double max_correction_xy = 0.02;     // m (0 = any)
+  double free_correction_gain = 0.05;  // mean likelihood (0..1)
 
   template <class V>
   void visit(V& v) {
@@ -201,6 +210,8 @@ struct ScanMatchParams {
     v("draw_sigma_theta", draw_sigma_theta, "heading std dev of the particles drawn around a match (rad)");
     v("proposal_sigma_xy", proposal_sigma_xy, "position jitter after the per-particle refinement (m)");
     v("proposal_sigma_theta", proposal_sigma_theta, "heading jitter after the per-particle refinement (rad)");
+    v("max_correction_xy", max_correction_xy, "most a match may move the predicted position per update (m; 0 = any)");
+    v("free_correction_gain", free_correction_gain, "score gain over the prediction (0..1) above which a match may move it any distance");
   }
 };
 

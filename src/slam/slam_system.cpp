@@ -81,6 +81,9 @@ void validate(const SlamParams& p) {
   if (!(sm.min_score >= 0.0 && sm.min_score <= 1.0) || !(sm.min_information_ratio >= 0.0 && sm.min_information_ratio <= 1.0))
     fail("scan_match: min_score and min_information_ratio must be in 0..1");
   if (!(sm.jump_margin >= 0.0 && sm.jump_margin <= 1.0)) fail("scan_match: jump_margin must be in 0..1");
+  if (!(sm.max_correction_xy >= 0.0 && sm.max_correction_xy <= 10.0) ||
+      !(sm.free_correction_gain >= 0.0 && sm.free_correction_gain <= 1.0))
+    fail("scan_match: max_correction_xy must be in 0..10 m and free_correction_gain in 0..1");
   if (!(sm.draw_sigma_xy >= 0.0) || !(sm.draw_sigma_theta >= 0.0) || !(sm.proposal_sigma_xy >= 0.0) ||
       !(sm.proposal_sigma_theta >= 0.0))
     fail("scan_match: noise parameters must be >= 0");
@@ -446,6 +449,7 @@ void SlamSystem::match_odometry(const Pose2D& odom_ref, const Pose2D& odom_cur) 
     return;
   }
   Pose2D matched = last_match_.pose;
+  const ScanMatchParams& sm = params_.scan_match;
   if (last_match_.degenerate) {
     // Keep the odometry's position along the weak direction, the match across it.
     const double dx = matched.x - predicted.x, dy = matched.y - predicted.y;
@@ -455,6 +459,13 @@ void SlamSystem::match_odometry(const Pose2D& odom_ref, const Pose2D& odom_cur) 
     ++counters_.scan_match_degenerate;
   } else {
     ++counters_.scan_matched;
+  }
+  if (sm.max_correction_xy > 0.0 && last_match_.score - last_match_.initial_score < sm.free_correction_gain) {
+    const double ex = matched.x - predicted.x, ey = matched.y - predicted.y, e = std::hypot(ex, ey);
+    if (e > sm.max_correction_xy) {
+      matched.x = predicted.x + ex * sm.max_correction_xy / e;
+      matched.y = predicted.y + ey * sm.max_correction_xy / e;
+    }
   }
   matched_ = matched;
 }

@@ -71,11 +71,12 @@ TEST(SlamBuilding, FullSlamAtDefaultsMapsABuildingLargerThanItsStartingGridWitho
               e.translation.count, e.translation.rms, e.translation.max, e.rotation.rms * 180.0 / M_PI, run.map.width(),
               run.map.height(), static_cast<long long>(run.counters.map_growths), q.precision, q.recall);
   EXPECT_EQ(e.unmatched, 0);
-  // Measured 0.125 m RMS, 0.37 m max, recall 0.63 (filter seeds 1-4: 0.115-0.144 m; 0.082 m with
-  // the std:: random numbers before common/random.hpp). Not yet the 5 cm the building should get:
-  // without a pose graph the heading error of the first rooms stays in the map). With the matcher
-  // at the sensor model's threshold it was 1.29 m RMS; with a clipped 20 m grid SLAM leaves the
-  // map and diverges by metres.
+  // Measured 0.061 m RMS, 0.14 m max, recall 0.79 (filter seeds 1-4: 0.061-0.131 m). Without the
+  // limit on how far a match in a flat score landscape may move the prediction (scan_match.
+  // max_correction_xy) it was 0.087-0.237 m. Not yet the 5 cm the building should get: without a
+  // working pose graph the error of the first rooms stays in the map. With the matcher at the
+  // sensor model's threshold it was 1.29 m RMS; with a clipped 20 m grid SLAM leaves the map and
+  // diverges by metres.
   EXPECT_LT(e.translation.rms, 0.15);
   EXPECT_LT(e.translation.max, 0.5);
   EXPECT_GT(q.recall, 0.6);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 
 #include "slam/evaluation.hpp"
@@ -254,6 +255,28 @@ TEST(SlamSystem, BadInputIsCountedNotFatal) {
   for (int8_t v : slam.map().cells()) ASSERT_GE(v, -128);
 }
 
+TEST(SlamSystem, AMatchThatClearlyBeatsTheOdometryCorrectsItAtOnce) {
+  // Odometry reading 70 % long is 3 cm off per scan, more than a match may move the prediction
+  // in a flat score landscape (max_correction_xy): near walls the prediction scores far worse
+  // than the match, so the correction is taken whole and the pose stays with the scans.
+  const OccupancyGrid world = make_world(kCell);
+  SyntheticOptions o;
+  o.duration = 20.0;
+  o.odom_scale_error = 0.7;
+  const SyntheticLog log = make_log(world, o);
+  SlamParams p = world_params();
+  ASSERT_GT(p.scan_match.max_correction_xy, 0.0);
+  ASSERT_LT(o.speed * o.odom_scale_error / o.scan_rate, 1.5 * p.scan_match.max_correction_xy + 0.01);
+  ASSERT_GT(o.speed * o.odom_scale_error / o.scan_rate, p.scan_match.max_correction_xy);
+  SlamSystem slam(p, Mode::kFullSlam);
+  slam.set_initial_pose(log.truth.front().pose);
+  const Errors e = run(slam, log);
+  std::printf("odometry 70 %% long: RMS %.4f m, max %.4f m\n", e.rms_xy, e.max_xy);
+  // Measured 0.047 m RMS; 0.042 m with no limit on the correction, 0.40 m with the limit always on.
+  EXPECT_LT(e.rms_xy, 0.06);
+  EXPECT_LT(e.max_xy, 0.15);
+}
+
 TEST(SlamParams, AbsurdValuesAreClearErrors) {
   SlamParams p;
   p.filter.num_particles = 0;
@@ -269,6 +292,12 @@ TEST(SlamParams, AbsurdValuesAreClearErrors) {
   EXPECT_THROW(SlamSystem(p, Mode::kFullSlam), std::invalid_argument);
   p = SlamParams{};
   p.sensor.ray_stride = 0;
+  EXPECT_THROW(SlamSystem(p, Mode::kFullSlam), std::invalid_argument);
+  p = SlamParams{};
+  p.scan_match.free_correction_gain = 2;
+  EXPECT_THROW(SlamSystem(p, Mode::kFullSlam), std::invalid_argument);
+  p = SlamParams{};
+  p.scan_match.max_correction_xy = -0.1;
   EXPECT_THROW(SlamSystem(p, Mode::kFullSlam), std::invalid_argument);
   p = SlamParams{};
   p.mapping.hit_odds = 500;

@@ -16,6 +16,10 @@
 # filter seeds 1-3, least-squares aligned): worst / median RMS Intel 0.183 / 0.098 m, csail
 # 0.196 / 0.161 m, mit-csail raw 0.096 / 0.096 m, Intel 910 subset relation error 0.0225 m. With
 # the previous profile (no scan matching): 0.38 m and 0.77 m for seed 1 of Intel and csail.
+# - no limit on how far a match moves the prediction: the MBot's limit (2 cm per update unless
+#   the match scores 0.05 better) trusts wheel odometry that errs by millimetres per scan; on
+#   these logs, 0.7 m and 23 deg apart, it made the worst Intel run 0.88 m, csail 0.22 m and
+#   mit-csail 0.12 m.
 # Also measured and not taken: the sensor model's sigma_hit 0.1 and every 2nd ray (worst 0.23,
 # 0.18, 0.49 m).
 slam:
@@ -32,3 +36,5 @@ slam:
     min_sigma_trans: 0.01
     min_sigma_rot: 0.05
     sigma_xy: 0.1
+  scan_match:
+    max_correction_xy: 0

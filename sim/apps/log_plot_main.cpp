@@ -12,6 +12,7 @@
 #include "common/grid_image.hpp"
 #include "common/lcm_log.hpp"
 #include "common/map_file.hpp"
+#include "common/run_main.hpp"
 
 int main(int argc, char** argv) {
   using namespace botlab;
@@ -22,8 +23,7 @@ int main(int argc, char** argv) {
   app.add_option("--map", map_path)->required();
   app.add_option("--out", out, "PNG to write")->required();
   app.add_option("--scale", scale, "pixels per cell");
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
+  return run_main(app, argc, argv, "sim_log_plot", [&] {
     const OccupancyGrid grid = load_map_file(map_path);
     LogReader reader(log_path);
     std::vector<Point2> truth, odom, scan_points;
@@ -61,9 +61,6 @@ int main(int argc, char** argv) {
     spdlog::info("{} TRUE_POSE, {} MBOT_ODOMETRY poses{}{}", truth.size(), odom.size(),
                  undecodable ? fmt::format(", {} undecodable messages skipped", undecodable) : "",
                  reader.truncated() ? fmt::format(", log truncated at byte {}", reader.truncated_at()) : "");
-  } catch (const std::exception& e) {
-    spdlog::error("sim_log_plot: {}", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/cli.hpp"
+#include "common/run_main.hpp"
 #include "common/time.hpp"
 #include "sim/scenarios.hpp"
 
@@ -17,9 +18,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "output directory");
   app.add_option("--only", only, "scenario names (default: all)");
   app.add_option("--data-dir", data_dir, "the data directory (holds botlab_maps/)");
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  if (only.empty()) only = sim::scenario_names();
-  try {
+  return run_main(app, argc, argv, "make_logs", [&] {
+    if (only.empty()) only = sim::scenario_names();
     std::filesystem::create_directories(out_dir);
     for (const std::string& name : only) {
       const sim::Scenario s = sim::make_scenario(name, data_dir);
@@ -37,9 +37,6 @@ int main(int argc, char** argv) {
                    r.final_true_pose.y, r.final_true_pose.theta, r.final_odometry.x, r.final_odometry.y,
                    r.final_odometry.theta);
     }
-  } catch (const std::exception& e) {
-    spdlog::error("make_logs: {}", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -7,6 +7,7 @@
 
 #include "common/cli.hpp"
 #include "common/params.hpp"
+#include "common/run_main.hpp"
 #include "motion/paths.hpp"
 #include "sim/scenarios.hpp"
 
@@ -30,8 +31,7 @@ int main(int argc, char** argv) {
   binder.bind("sim", s.sim, "sim.");
   binder.bind("lidar", s.lidar, "lidar.");
   binder.bind("motion", s.motion, "motion.");
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
+  return run_main(app, argc, argv, "sim_offline", [&] {
     if (!binder.apply()) return 0;
     s.name = out;
     s.world = sim::world_from_params(s.sim);
@@ -53,9 +53,6 @@ int main(int argc, char** argv) {
     for (const auto& [channel, n] : r.messages) {
       spdlog::info("  {:<16} {:>7} messages {:>7.1f} Hz", channel, n, static_cast<double>(n) / r.sim_seconds);
     }
-  } catch (const std::exception& e) {
-    spdlog::error("sim_offline: {}", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -19,6 +19,7 @@
 #include "common/lcm_bus.hpp"
 #include "common/params.hpp"
 #include "common/robot_model.hpp"
+#include "common/run_main.hpp"
 #include "common/time.hpp"
 #include "firmware/control/calibration.hpp"
 #include "firmware/protocol/firmware_link.hpp"
@@ -53,16 +54,15 @@ int main(int argc, char** argv) {
   params::Binder binder(app);
   binder.bind("sim", sim_params, "sim.");
   binder.bind("lidar", lidar_params, "lidar.");
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
-    if (!binder.apply()) return 0;
-  } catch (const params::ParamError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  try {
+  return run_main(app, argc, argv, "mbot_sim", [&] {
+    try {
+      if (!binder.apply()) return 0;
+    } catch (const params::ParamError& e) {
+      spdlog::error("{}", e.what());
+      return 2;
+    }
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
     LcmBus bus(resolve_lcm_url(url));
     sim::World world = sim::world_from_params(sim_params);
     const Pose2D start{sim_params.start_x, sim_params.start_y, sim_params.start_theta};
@@ -146,9 +146,6 @@ int main(int argc, char** argv) {
                    rplidar->stats().requests, rplidar->stats().scans_started, rplidar->stats().resets,
                    rplidar->stats().nodes_sent, lidar_pty->bytes_dropped());
     }
-  } catch (const std::exception& e) {
-    spdlog::error("mbot_sim: {}", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -2,6 +2,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/cli.hpp"
+#include "common/run_main.hpp"
 #include "sim/square_figures.hpp"
 
 int main(int argc, char** argv) {
@@ -12,8 +13,7 @@ int main(int argc, char** argv) {
   app.add_option("--log", log_path, "drive_square log")->required();
   app.add_option("--out", out, "directory for fig2_square_pose.png and fig3_square_speed.png");
   app.add_option("--side", side, "square side (m)");
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
+  return run_main(app, argc, argv, "square_figures", [&] {
     const sim::SquareTraces t = sim::read_square_traces(log_path);
     if (t.truncated) spdlog::warn("{}: the log ends mid-event; its incomplete tail was skipped", log_path);
     if (t.undecodable) spdlog::warn("{}: {} undecodable messages skipped", log_path, t.undecodable);
@@ -32,9 +32,6 @@ int main(int argc, char** argv) {
                f.speed_mean, f.speed_std, f.speed_min, f.speed_max, f.straight_samples);
     fmt::print("straight segments, true speed:  mean {:.4f} std {:.4f} min {:.4f} max {:.4f} m/s\n", f.true_speed_mean,
                f.true_speed_std, f.true_speed_min, f.true_speed_max);
-  } catch (const std::exception& e) {
-    spdlog::error("square_figures: {}", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -15,6 +15,7 @@
 #include "common/conversions.hpp"
 #include "common/lcm_bus.hpp"
 #include "common/params.hpp"
+#include "common/run_main.hpp"
 #include "common/time.hpp"
 #include "sim/sim_params.hpp"
 #include "sim/world.hpp"
@@ -38,8 +39,7 @@ int main(int argc, char** argv) {
   sim::SimParams sim_params;
   params::Binder binder(app);
   binder.bind("sim", sim_params, "sim.");
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
+  return run_main(app, argc, argv, "sim_teleport", [&] {
     if (!binder.apply()) return 0;
     if (random == (x.has_value() || y.has_value()) || x.has_value() != y.has_value()) {
       spdlog::error("sim_teleport: give --x and --y, or --random");
@@ -78,8 +78,5 @@ int main(int argc, char** argv) {
                   "running on this LCM URL, and is the pose free?)",
                   target.x, target.y, target.theta, timeout_s);
     return 1;
-  } catch (const std::exception& e) {
-    spdlog::error("sim_teleport: {}", e.what());
-    return 1;
-  }
+  });
 }

@@ -4,7 +4,7 @@ add_library(botlab_random INTERFACE)
 target_include_directories(botlab_random INTERFACE ${PROJECT_SOURCE_DIR}/src)
 
 botlab_library(botlab_common
-  SOURCES pose2d.cpp pose_buffer.cpp time.cpp cli.cpp params.cpp lcm_url.cpp lcm_bus.cpp lcm_log.cpp robot_model.cpp
+  SOURCES pose2d.cpp pose_buffer.cpp time.cpp cli.cpp run_main.cpp params.cpp lcm_url.cpp lcm_bus.cpp lcm_log.cpp robot_model.cpp
           occupancy_grid.cpp map_file.cpp regular_file.cpp stamp_gate.cpp raycast.cpp grid_crop.cpp distance_transform.cpp
   PUBLIC_DEPS botlab_lcmtypes botlab_random lcm::lcm spdlog::spdlog fmt::fmt Threads::Threads
   PRIVATE_DEPS CLI11::CLI11 yaml-cpp botlab_urdfdom)

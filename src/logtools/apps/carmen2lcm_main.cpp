@@ -1,9 +1,11 @@
 // carmen2lcm IN OUT.lcm [--truth CORRECTED]: a CARMEN laser log (or the Intel JSON subset) to an
 // LCM log with LIDAR, MBOT_ODOMETRY and, from a corrected log, TRUE_POSE.
-#include "common/cli.hpp"
+#include <spdlog/spdlog.h>
 
 #include <cstdio>
 
+#include "common/cli.hpp"
+#include "common/run_main.hpp"
 #include "logtools/carmen.hpp"
 
 int main(int argc, char** argv) {
@@ -14,19 +16,18 @@ int main(int argc, char** argv) {
   app.add_option("output", out, "LCM log to write")->required();
   app.add_option("--truth", truth_path, "corrected log (CARMEN or JSON): its poses become TRUE_POSE");
   app.add_flag("--use-odom-lines", use_odom, "also publish ODOM lines as MBOT_ODOMETRY (default: FLASER odometry only)");
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  auto print_counts = [](const char* what, const botlab::logtools::CarmenLog& log) {
-    std::printf("%s: %lld lines, %zu FLASER, %zu ODOM, %lld other, %lld comments, %lld malformed\n", what,
-                static_cast<long long>(log.lines), log.scans.size(), log.odometry.size(),
-                static_cast<long long>(log.other_messages), static_cast<long long>(log.comments),
-                static_cast<long long>(log.malformed_total()));
-    for (const auto& [reason, n] : log.malformed) std::printf("  skipped %lld: %s\n", static_cast<long long>(n), reason.c_str());
-  };
-  try {
+  return botlab::run_main(app, argc, argv, "carmen2lcm", [&] {
+    auto print_counts = [](const char* what, const botlab::logtools::CarmenLog& log) {
+      std::printf("%s: %lld lines, %zu FLASER, %zu ODOM, %lld other, %lld comments, %lld malformed\n", what,
+                  static_cast<long long>(log.lines), log.scans.size(), log.odometry.size(),
+                  static_cast<long long>(log.other_messages), static_cast<long long>(log.comments),
+                  static_cast<long long>(log.malformed_total()));
+      for (const auto& [reason, n] : log.malformed) std::printf("  skipped %lld: %s\n", static_cast<long long>(n), reason.c_str());
+    };
     const auto log = botlab::logtools::read_carmen_file(in);
     print_counts(in.c_str(), log);
     if (log.scans.empty()) {
-      std::fprintf(stderr, "carmen2lcm: %s has no laser scans\n", in.c_str());
+      spdlog::error("carmen2lcm: {} has no laser scans", in);
       return 1;
     }
     botlab::logtools::CarmenLog truth;
@@ -38,9 +39,6 @@ int main(int argc, char** argv) {
     std::printf("%s: %lld LIDAR, %lld MBOT_ODOMETRY, %lld TRUE_POSE (%lld scans without a corrected pose)\n", out.c_str(),
                 static_cast<long long>(stats.lidar), static_cast<long long>(stats.odometry),
                 static_cast<long long>(stats.truth), static_cast<long long>(stats.truth_unmatched));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "carmen2lcm: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

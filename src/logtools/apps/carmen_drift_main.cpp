@@ -1,13 +1,15 @@
 // carmen_drift CORRECTED OUT.lcm [--seed N] [noise options]: a corrected CARMEN log (or the
 // Intel JSON subset) to an LCM log whose MBOT_ODOMETRY drifts (DriftModel) and whose TRUE_POSE
 // is the corrected pose, to measure SLAM against exact poses with bad odometry.
-#include "common/cli.hpp"
+#include <spdlog/spdlog.h>
 
 #include <cstdio>
 #include <deque>
 #include <numbers>
 #include <unordered_map>
 
+#include "common/cli.hpp"
+#include "common/run_main.hpp"
 #include "logtools/carmen.hpp"
 #include "logtools/odometry_drift.hpp"
 
@@ -26,13 +28,12 @@ int main(int argc, char** argv) {
   app.add_option("--scale-bias", model.scale_bias, "translation scale bias (share)");
   app.add_option("--heading-noise", heading_noise_deg, "heading std dev per metre of a step (deg/m)");
   app.add_option("--heading-bias", heading_bias_deg, "heading bias (deg/m)");
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  model.heading_noise = heading_noise_deg * std::numbers::pi / 180.0;
-  model.heading_bias = heading_bias_deg * std::numbers::pi / 180.0;
-  try {
+  return botlab::run_main(app, argc, argv, "carmen_drift", [&] {
+    model.heading_noise = heading_noise_deg * std::numbers::pi / 180.0;
+    model.heading_bias = heading_bias_deg * std::numbers::pi / 180.0;
     const auto truth = botlab::logtools::read_carmen_file(in);
     if (truth.scans.empty()) {
-      std::fprintf(stderr, "carmen_drift: %s has no laser scans\n", in.c_str());
+      spdlog::error("carmen_drift: {} has no laser scans", in);
       return 1;
     }
     auto log = truth;
@@ -61,9 +62,6 @@ int main(int argc, char** argv) {
     std::printf("%s: %lld LIDAR, %lld MBOT_ODOMETRY (drifting, seed %llu), %lld TRUE_POSE\n", out.c_str(),
                 static_cast<long long>(stats.lidar), static_cast<long long>(stats.odometry),
                 static_cast<unsigned long long>(model.seed), static_cast<long long>(stats.truth));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "carmen_drift: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -1,9 +1,11 @@
 // log_info LOG: messages per channel, duration and rate of an LCM log; a truncated log is reported.
-#include "common/cli.hpp"
+#include <spdlog/spdlog.h>
 
 #include <cstdio>
 
+#include "common/cli.hpp"
 #include "common/lcm_log.hpp"
+#include "common/run_main.hpp"
 #include "logtools/log_stats.hpp"
 
 int main(int argc, char** argv) {
@@ -11,6 +13,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> logs;
   app.add_option("logs", logs, "LCM log files")->required();
   if (auto exit_code = app.parse(argc, argv)) return *exit_code;
+  botlab::log_to_stderr();
   int status = 0;
   for (const auto& path : logs) {
     try {
@@ -18,7 +21,7 @@ int main(int argc, char** argv) {
       std::printf("%s\n%s", path.c_str(), botlab::logtools::format_stats(stats).c_str());
       if (stats.truncated) status = 3;
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "log_info: %s\n", e.what());
+      spdlog::error("log_info: {}", e.what());
       status = 1;
     }
   }

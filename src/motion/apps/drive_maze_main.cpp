@@ -3,6 +3,7 @@
 // from the same sim.maze parameters.
 #include "common/cli.hpp"
 #include "common/params.hpp"
+#include "common/run_main.hpp"
 #include "drive_path_common.hpp"
 #include "sim/maze.hpp"
 #include "sim/sim_params.hpp"
@@ -21,8 +22,7 @@ int main(int argc, char** argv) {
   sim::SimParams sim_params;
   params::Binder binder(app);
   binder.bind("sim", sim_params);
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
+  return run_main(app, argc, argv, "drive_maze", [&] {
     if (!binder.apply()) return 0;
     const sim::Maze maze = sim::Maze::generate(sim_params.maze);
     std::vector<Point2> waypoints;
@@ -33,8 +33,5 @@ int main(int argc, char** argv) {
     LcmBus bus(resolve_lcm_url(url));
     return motion::drive_path(
         bus, [&](const Pose2D& start) { return motion::waypoint_path(start, waypoints); }, timeout_s, finish_timeout_s);
-  } catch (const std::exception& e) {
-    spdlog::error("drive_maze: {}", e.what());
-    return 1;
-  }
+  });
 }

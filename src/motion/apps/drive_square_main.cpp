@@ -1,5 +1,6 @@
 // drive_square: sends the robot N times around a 1 m square (counter-clockwise) from where it is.
 #include "common/cli.hpp"
+#include "common/run_main.hpp"
 #include "drive_path_common.hpp"
 
 int main(int argc, char** argv) {
@@ -14,13 +15,9 @@ int main(int argc, char** argv) {
   double finish_timeout_s = 0.0;
   app.add_option("--timeout", timeout_s, "seconds to wait for a pose and the acknowledgement");
   app.add_option("--finish-timeout", finish_timeout_s, "seconds to wait for the robot to drive the path (0 = no limit)");
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
+  return run_main(app, argc, argv, "drive_square", [&] {
     LcmBus bus(resolve_lcm_url(url));
     return motion::drive_path(
         bus, [&](const Pose2D& start) { return motion::square_path(start, side, loops); }, timeout_s, finish_timeout_s);
-  } catch (const std::exception& e) {
-    spdlog::error("drive_square: {}", e.what());
-    return 1;
-  }
+  });
 }

@@ -16,6 +16,7 @@
 #include "common/lcm_bus.hpp"
 #include "common/params.hpp"
 #include "common/robot_model.hpp"
+#include "common/run_main.hpp"
 #include "common/time.hpp"
 #include "motion/motion_node.hpp"
 
@@ -34,21 +35,20 @@ int main(int argc, char** argv) {
   motion::MotionNodeParams params;
   params::Binder binder(app);
   binder.bind("motion", params);
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
-    if (!binder.apply()) return 0;
-  } catch (const params::ParamError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
-  if (!(params.command_rate_hz >= 1.0 && params.command_rate_hz <= 1000.0)) {
-    spdlog::error("motion.command_rate_hz must be in [1, 1000], got {}", params.command_rate_hz);
-    return 2;
-  }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  return run_main(app, argc, argv, "mbot_motion_controller", [&] {
+    try {
+      if (!binder.apply()) return 0;
+    } catch (const params::ParamError& e) {
+      spdlog::error("{}", e.what());
+      return 2;
+    }
+    if (!(params.command_rate_hz >= 1.0 && params.command_rate_hz <= 1000.0)) {
+      spdlog::error("motion.command_rate_hz must be in [1, 1000], got {}", params.command_rate_hz);
+      return 2;
+    }
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
 
-  try {
     LcmBus bus(resolve_lcm_url(url));
     motion::MotionNode node(params);
     const RobotModel& robot = default_robot_model();
@@ -170,9 +170,6 @@ int main(int argc, char** argv) {
     spdlog::info("mbot_motion_controller: {} scans; safety: {} stop, {} slow-down, {} stale ticks, {} ticks with "
                  "remembered points in the lidar's blind ring; stuck: {} detections, {} ticks held",
                  scans, stop_ticks, slow_ticks, stale_ticks, blind_points_used, stuck.detections(), stuck_ticks);
-  } catch (const std::exception& e) {
-    spdlog::error("mbot_motion_controller: {}", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -2,12 +2,14 @@
 // corner cutting). Prints a line per problem (id, length found, optimal length, nodes expanded,
 // us) and a summary. Exits 1 if a problem is not solved optimally (relative error >= 1e-6), 2 on
 // a malformed file.
-#include "common/cli.hpp"
+#include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <cstdio>
 #include <string>
 
+#include "common/cli.hpp"
+#include "common/run_main.hpp"
 #include "planning/movingai.hpp"
 
 using namespace botlab::planning;
@@ -25,13 +27,14 @@ int main(int argc, char** argv) {
   app.add_option("--repeat", repeat, "solve every problem this many times (timing: the fastest)")
       ->check(botlab::cli::PositiveNumber);
   if (auto exit_code = app.parse(argc, argv)) return *exit_code;
+  botlab::log_to_stderr();
   MovingAiMap map;
   std::vector<MovingAiProblem> problems;
   try {
     map = load_movingai_map(map_path);
     problems = load_movingai_scenario(scen_path);
   } catch (const MovingAiError& e) {
-    std::fprintf(stderr, "astar_bench: %s\n", e.what());
+    spdlog::error("astar_bench: {}", e.what());
     return 2;
   }
   MovingAiSolver solver(map, jps ? MovingAiAlgorithm::kJumpPoint : MovingAiAlgorithm::kAStar);
@@ -51,7 +54,7 @@ int main(int argc, char** argv) {
         }
       }
     } catch (const MovingAiError& e) {
-      std::fprintf(stderr, "astar_bench: %s: %s\n", scen_path.c_str(), e.what());
+      spdlog::error("astar_bench: {}: {}", scen_path, e.what());
       return 2;
     }
     double rel = 0.0;

@@ -1,16 +1,18 @@
 // astar_test: the six UMich botlab A* tests (data/botlab_astar/) with the real pass rules,
 // a pass/fail line per case and the timing statistics of the report's Fig. 8. Exits 1 if any case
 // fails, 2 on unreadable input.
-#include "common/cli.hpp"
-#include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <fmt/format.h>
 #include <string>
 #include <vector>
 
+#include "common/cli.hpp"
 #include "common/map_file.hpp"
 #include "common/params.hpp"
+#include "common/run_main.hpp"
 #include "planning/astar.hpp"
 #include "planning/astar_cases.hpp"
 
@@ -55,14 +57,7 @@ int main(int argc, char** argv) {
   params::Binder binder(app);
   binder.bind("planning", params);
   if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
-    if (!binder.apply()) {
-      return 0;
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "astar_test: %s\n", e.what());
-    return 2;
-  }
+  if (auto exit_code = apply_config(binder, "astar_test")) return *exit_code;
 
   const std::vector<Test> tests = {{"test_convex_grid", "convex"},
                                    {"test_empty_grid", "empty"},
@@ -83,7 +78,7 @@ int main(int argc, char** argv) {
       map = load_map_file(data_dir + "/" + t.file + ".map");
       cases = load_astar_cases(data_dir + "/" + t.file + "_poses.txt");
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "astar_test: %s\n", e.what());
+      spdlog::error("astar_test: {}", e.what());
       return 2;
     }
     planner.set_map(map);

@@ -16,6 +16,7 @@
 #include "common/lcm_bus.hpp"
 #include "common/map_file.hpp"
 #include "common/params.hpp"
+#include "common/run_main.hpp"
 #include "common/time.hpp"
 #include "planning/exploration.hpp"
 #include "planning/path_message.hpp"
@@ -48,19 +49,10 @@ int main(int argc, char** argv) {
   params::Binder binder(app);
   binder.bind("exploration", params);
   binder.bind("planning", search, "planning.");  // flags --planning.<key> (keys overlap)
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
-    if (!binder.apply()) {
-      return 0;
-    }
-  } catch (const std::exception& e) {
-    spdlog::error("exploration: {}", e.what());
-    return 2;
-  }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  const std::string url = resolve_lcm_url(url_flag);
-  try {
+  return run_main(app, argc, argv, "exploration", [&] {
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    const std::string url = resolve_lcm_url(url_flag);
     LcmBus bus(url);
     ExplorationStateMachine machine(params, search);
     if (return_home) machine.return_home_to(Pose2D{home_x, home_y, home_theta});
@@ -158,9 +150,6 @@ int main(int argc, char** argv) {
       spdlog::error("exploration failed: {}", machine.failure_reason());
       if (!g_stop) return 1;  // stopped by SIGTERM / SIGINT: a normal exit
     }
-  } catch (const std::exception& e) {
-    spdlog::error("exploration: {}", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  }, &binder);
 }

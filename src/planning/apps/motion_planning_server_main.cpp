@@ -17,6 +17,7 @@
 #include "common/lcm_bus.hpp"
 #include "common/map_file.hpp"
 #include "common/params.hpp"
+#include "common/run_main.hpp"
 #include "common/time.hpp"
 #include "planning/astar.hpp"
 #include "planning/path_message.hpp"
@@ -39,19 +40,10 @@ int main(int argc, char** argv) {
   SearchParams params;
   params::Binder binder(app);
   binder.bind("planning", params);
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
-    if (!binder.apply()) {
-      return 0;
-    }
-  } catch (const std::exception& e) {
-    spdlog::error("motion_planning_server: {}", e.what());
-    return 2;
-  }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  const std::string url = resolve_lcm_url(url_flag);
-  try {
+  return run_main(app, argc, argv, "motion_planning_server", [&] {
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    const std::string url = resolve_lcm_url(url_flag);
     LcmBus bus(url);
     AStarPlanner planner(params);
     std::optional<mbot_lcm_msgs::occupancy_grid_t> pending_map;
@@ -112,9 +104,6 @@ int main(int argc, char** argv) {
       }
     }
     spdlog::info("motion_planning_server: {} decode failures", bus.total_decode_failures());
-  } catch (const std::exception& e) {
-    spdlog::error("motion_planning_server: {}", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  }, &binder);
 }

@@ -2,23 +2,25 @@
 // file) at matching times, the Kümmerle relation error given a relations file, map quality
 // against a ground-truth .map, raw odometry's figures beside the estimate's, and pictures
 // reproducing the report's Figs. 4-6 plus error over time.
-#include "common/cli.hpp"
 #include <mbot_lcm_msgs/pose2D_t.hpp>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "common/channels.hpp"
+#include "common/cli.hpp"
 #include "common/conversions.hpp"
+#include "common/grid_crop.hpp"
 #include "common/grid_image.hpp"
 #include "common/lcm_log.hpp"
 #include "common/map_file.hpp"
+#include "common/run_main.hpp"
 #include "slam/evaluation.hpp"
-#include "common/grid_crop.hpp"
 
 namespace {
 using namespace botlab;
@@ -71,8 +73,7 @@ int main(int argc, char** argv) {
       ->check(botlab::cli::IsMember({"first", "ls", "none"}));
   app.add_option("--relation-tolerance", relation_tolerance, "a relation end matches an estimate within this time (s)");
   app.add_option("--max-gap", max_gap, "largest reference gap to interpolate across (s)");
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
+  return run_main(app, argc, argv, "slam_eval", [&] {
     int bad = 0;
     const auto estimate_raw = parse_tum(read_text(estimate_path), &bad);
     if (estimate_raw.empty()) throw std::runtime_error("'" + estimate_path + "' holds no poses");
@@ -82,7 +83,7 @@ int main(int argc, char** argv) {
       const auto events = read_log(log_path, &truncated);
       reference = channel_poses(events, channels::kTruePose);
       odometry = channel_poses(events, channels::kOdometry);
-      if (truncated) std::fprintf(stderr, "slam_eval: %s is truncated; using the complete events\n", log_path.c_str());
+      if (truncated) spdlog::warn("slam_eval: {} is truncated; using the complete events", log_path);
     }
     if (!reference_path.empty()) reference = parse_tum(read_text(reference_path));
     const auto gap = static_cast<int64_t>(max_gap * 1e6);
@@ -214,9 +215,6 @@ int main(int argc, char** argv) {
       }
       std::ofstream(out / "eval.json") << j.dump(2) << "\n";
     }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "slam_eval: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

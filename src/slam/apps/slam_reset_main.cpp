@@ -11,6 +11,7 @@
 #include "common/channels.hpp"
 #include "common/cli.hpp"
 #include "common/lcm_bus.hpp"
+#include "common/run_main.hpp"
 #include "common/time.hpp"
 
 int main(int argc, char** argv) {
@@ -28,8 +29,7 @@ int main(int argc, char** argv) {
   app.add_option("--map", map_file, "a .map file to switch to (default: SLAM keeps its map)");
   app.add_flag("--retain-pose", retain_pose, "keep the current pose (default: start anew, or relocalize)");
   app.add_option("--timeout", timeout_s, "seconds to wait for SLAM_STATUS")->check(cli::PositiveNumber);
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
+  return run_main(app, argc, argv, "slam_reset", [&] {
     LcmBus bus(resolve_lcm_url(url));
     const int code = codes.at(mode);
     int reports = 0;
@@ -52,8 +52,5 @@ int main(int argc, char** argv) {
     }
     spdlog::info("slam_reset: mbot_slam is in {}", mode);
     return 0;
-  } catch (const std::exception& e) {
-    spdlog::error("slam_reset: {}", e.what());
-    return 1;
-  }
+  });
 }

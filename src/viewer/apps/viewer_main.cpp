@@ -16,6 +16,7 @@
 
 #include "common/lcm_url.hpp"
 #include "common/params.hpp"
+#include "common/run_main.hpp"
 #include "common/time.hpp"
 #include "viewer/bridge_hub.hpp"
 #include "viewer/viewer_params.hpp"
@@ -82,23 +83,22 @@ int main(int argc, char** argv) {
   viewer::ViewerParams params;
   params::Binder binder(app);
   binder.bind("viewer", params);
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
-    if (!binder.apply()) return 0;
-  } catch (const params::ParamError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
-  if (params.port < 0 || params.port > 65535 || !(params.deadman_timeout_s > 0.0) || params.tile_size < 4 ||
-      params.max_client_buffer_kb < 1) {
-    spdlog::error("viewer: port must be 0..65535, deadman_timeout_s > 0, tile_size >= 4, max_client_buffer_kb >= 1");
-    return 2;
-  }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  std::signal(SIGPIPE, SIG_IGN);
+  return run_main(app, argc, argv, "viewer", [&] {
+    try {
+      if (!binder.apply()) return 0;
+    } catch (const params::ParamError& e) {
+      spdlog::error("{}", e.what());
+      return 2;
+    }
+    if (params.port < 0 || params.port > 65535 || !(params.deadman_timeout_s > 0.0) || params.tile_size < 4 ||
+        params.max_client_buffer_kb < 1) {
+      spdlog::error("viewer: port must be 0..65535, deadman_timeout_s > 0, tile_size >= 4, max_client_buffer_kb >= 1");
+      return 2;
+    }
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    std::signal(SIGPIPE, SIG_IGN);
 
-  try {
     Lcm bus(resolve_lcm_url(url));
     viewer::BridgeHub* hub_ptr = nullptr;
     viewer::WebServer server(web_root, {
@@ -179,9 +179,6 @@ int main(int argc, char** argv) {
     spdlog::info("botlab_viewer: http://{}:{}/ (MBot Bridge WebSocket on the same port)",
                  params.address == "0.0.0.0" ? hostname() : params.address, server.port());
     server.run();
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -41,7 +41,7 @@ int run_main(std::string_view program, const std::function<int()>& body) {
   return 1;
 }
 
-int run_main(cli::App& app, int argc, char** argv, std::string_view program, const std::function<int()>& body,
+int run_main(cli::App& app, int argc, const char* const* argv, std::string_view program, const std::function<int()>& body,
              params::Binder* binder) {
   if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   log_to_stderr();

@@ -38,7 +38,7 @@ std::optional<int> apply_config(params::Binder& binder, std::string_view program
 int run_main(std::string_view program, const std::function<int()>& body);
 
 /// Parses the command line, applies `binder` (when given) and runs `body`, as above.
-int run_main(cli::App& app, int argc, char** argv, std::string_view program, const std::function<int()>& body,
+int run_main(cli::App& app, int argc, const char* const* argv, std::string_view program, const std::function<int()>& body,
              params::Binder* binder = nullptr);
 
 }  // namespace botlab

@@ -1,7 +1,7 @@
 botlab_add_test(common_test
   SOURCES pose2d_test.cpp time_test.cpp params_test.cpp cli_test.cpp robot_model_test.cpp map_file_test.cpp
           lcm_log_test.cpp lcm_bus_test.cpp raycast_test.cpp random_test.cpp
-          pose_buffer_test.cpp
+          pose_buffer_test.cpp run_main_test.cpp
   DEPS botlab_common CLI11::CLI11
   LABEL unit)
 botlab_add_test(viz_test SOURCES grid_image_test.cpp DEPS botlab_viz LABEL unit)

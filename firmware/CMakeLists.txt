@@ -33,6 +33,12 @@ add_library(botlab_emulated_pico INTERFACE)
 target_include_directories(botlab_emulated_pico INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(botlab_emulated_pico INTERFACE botlab_firmware_link botlab_plant)
 
+# The emulated board on a byte stream, one control period at a time (mbot_firmware_emu's pump).
+botlab_library(botlab_pico_stream
+  SOURCES emu/pico_stream.cpp
+  PUBLIC_DEPS botlab_emulated_pico fmt::fmt
+  INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
+
 # Host side: calibration files, the serial device and pseudo-terminal, the bridge logic.
 botlab_library(botlab_firmware_host
   SOURCES host/calibration_file.cpp host/serial_port.cpp host/bridge.cpp
@@ -41,6 +47,6 @@ botlab_library(botlab_firmware_host
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
 
 # Programs.
-botlab_executable(mbot_firmware_emu SOURCES apps/firmware_emu_main.cpp DEPS botlab_firmware_host)
+botlab_executable(mbot_firmware_emu SOURCES apps/firmware_emu_main.cpp DEPS botlab_firmware_host botlab_pico_stream)
 botlab_executable(mbot_lcm_serial SOURCES apps/lcm_serial_main.cpp DEPS botlab_firmware_host)
 botlab_executable(mbot_calibrate SOURCES apps/calibrate_main.cpp DEPS botlab_firmware_host)

@@ -25,6 +25,7 @@
 #include "firmware/host/robot_geometry.hpp"
 #include "firmware/host/serial_port.hpp"
 #include "firmware/emu/emulated_pico.hpp"
+#include "firmware/emu/pico_stream.hpp"
 
 namespace {
 volatile sig_atomic_t g_stop = 0;
@@ -62,11 +63,8 @@ int main(int argc, char** argv) {
 
     EmulatedPico pico(cfg.control, geometry, calibration, cfg.plant, static_cast<uint64_t>(cfg.emulator.seed));
     const Firmware& fw = pico.firmware();
-    const protocol::FirmwareLink& link = pico.link();
-    const plant::Plant& plant = pico.plant();
     if (!fw.status().calibration_ok)
       spdlog::warn("mbot_firmware_emu: calibration invalid, refusing to drive: {}", fw.status().calibration_error);
-    plant::Rng garbage_rng(static_cast<uint64_t>(cfg.emulator.seed) ^ 0x5eedULL);
 
     PseudoTerminal pty;
     std::string error;
@@ -92,87 +90,28 @@ int main(int argc, char** argv) {
     signal(SIGPIPE, SIG_IGN);
 
     const double rate = cfg.emulator.rate_hz > 0.0 ? cfg.emulator.rate_hz : 220.0;
-    const int64_t period_ns = static_cast<int64_t>(1e9 / rate);
-    std::vector<uint8_t> pending;
-    pending.reserve(1 << 16);
-    constexpr std::size_t kMaxPending = 1 << 16;
-    uint64_t bytes_out = 0, bursts_dropped = 0, overruns = 0, garbage_injected = 0, write_errors = 0;
-    double garbage_credit = 0.0;
-    uint8_t rx[4096];
-    uint8_t tx[protocol::FirmwareLink::kMaxTelemetryBytes];
-
-    auto report = [&] {
-      const auto& d = link.decoder_stats();
-      const auto& s = fw.status();
-      spdlog::info(
-          "mbot_firmware_emu counters: ticks={} overruns={} bytes_out={} bursts_dropped={} garbage_injected={} "
-          "write_errors={} bytes_in={} frames_in={} bytes_discarded={} bad_header_checksum={} bad_payload_checksum={} "
-          "unknown_topic={} bad_length={} wrong_direction={} timesyncs={} commands={} commands_ignored={} "
-          "timesync_losses={} command_timeouts={} mode={} true_x={:.4f} true_y={:.4f} true_theta={:.4f}",
-          s.ticks, overruns, bytes_out, bursts_dropped, garbage_injected, write_errors, d.bytes_in, d.frames_ok,
-          d.bytes_discarded, d.bad_header_checksum, d.bad_payload_checksum, d.unknown_topic, d.bad_length,
-          link.stats().wrong_direction, s.timesyncs, s.commands_accepted, s.commands_ignored, s.timesync_losses,
-          s.command_timeouts, to_string(s.mode), plant.state().pose.x, plant.state().pose.y, plant.state().pose.theta);
+    PicoStream stream(pico, cfg.emulator.garbage_bytes_per_s, static_cast<uint64_t>(cfg.emulator.seed) ^ 0x5eedULL);
+    const int fd = pty.master_fd();
+    const PicoStream::Read read = [fd](uint8_t* data, std::size_t n) { return static_cast<long>(::read(fd, data, n)); };
+    const PicoStream::Write write = [fd](const uint8_t* data, std::size_t n) {
+      const ssize_t w = ::write(fd, data, n);
+      if (w < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) return 0L;
+      return static_cast<long>(w);
     };
-
-    timespec next{};
-    clock_gettime(CLOCK_MONOTONIC, &next);
-    int64_t last_us = monotonic_us();
-    const int64_t start_us = last_us;
+    PeriodicTimer timer(1.0 / rate);
+    const auto report = [&] { spdlog::info("mbot_firmware_emu counters: {}", stream.counters_line(timer.overruns())); };
+    const int64_t start_us = monotonic_us();
+    int64_t last_us = start_us;
     while (!g_stop) {
-      // One control tick with the measured interval.
       const int64_t now_us = monotonic_us();
-      const double dt = static_cast<double>(now_us - last_us) * 1e-6;
+      stream.period(static_cast<double>(now_us - last_us) * 1e-6, read, write);
       last_us = now_us;
-      const std::size_t n = pico.tick(dt, tx, sizeof tx);
-      // Host -> Pico bytes, after the tick: the firmware's clock is now the time they are read at,
-      // as the Pico's free-running clock would be (a timesync read against the previous tick's
-      // clock would make every telemetry stamp late by the time since that tick).
-      for (;;) {
-        const ssize_t r = ::read(pty.master_fd(), rx, sizeof rx);
-        if (r <= 0) break;
-        pico.receive(rx, static_cast<std::size_t>(r));
-      }
-      // Pico -> host bytes: this tick's telemetry, then any injected garbage.
-      if (n > 0) {
-        if (pending.size() + n + 256 > kMaxPending) {
-          ++bursts_dropped;
-        } else {
-          pending.insert(pending.end(), tx, tx + n);
-          garbage_credit += cfg.emulator.garbage_bytes_per_s * dt;
-          while (garbage_credit >= 1.0) {
-            pending.push_back(static_cast<uint8_t>(garbage_rng.next_u64() & 0xFF));
-            ++garbage_injected;
-            garbage_credit -= 1.0;
-          }
-        }
-      }
-      while (!pending.empty()) {
-        const ssize_t w = ::write(pty.master_fd(), pending.data(), pending.size());
-        if (w <= 0) {
-          if (w < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) ++write_errors;
-          break;
-        }
-        bytes_out += static_cast<uint64_t>(w);
-        pending.erase(pending.begin(), pending.begin() + w);
-      }
       if (g_report) {
         g_report = 0;
         report();
       }
       if (duration_s > 0.0 && static_cast<double>(now_us - start_us) * 1e-6 >= duration_s) break;
-      // Sleep to the next deadline; if we fell behind by more than a period, start afresh.
-      next.tv_nsec += period_ns;
-      while (next.tv_nsec >= 1'000'000'000) next.tv_nsec -= 1'000'000'000, ++next.tv_sec;
-      timespec now{};
-      clock_gettime(CLOCK_MONOTONIC, &now);
-      const int64_t late_ns = (now.tv_sec - next.tv_sec) * 1'000'000'000LL + (now.tv_nsec - next.tv_nsec);
-      if (late_ns > period_ns) {
-        ++overruns;
-        next = now;
-      }
-      while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr) == EINTR && !g_stop) {
-      }
+      timer.wait();
     }
     report();
     if (!symlink_path.empty()) {

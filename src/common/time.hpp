@@ -29,4 +29,20 @@ class Stopwatch {
   int64_t start_us_;
 };
 
+/// Fixed deadlines one period apart on the monotonic clock: wait() sleeps to the next one. A
+/// caller that is more than a period late starts afresh from now (the overrun is counted) instead
+/// of running a burst of periods to catch up.
+class PeriodicTimer {
+ public:
+  explicit PeriodicTimer(double period_s);
+  /// Sleeps to the next deadline. Returns false if a signal interrupted the sleep.
+  bool wait();
+  uint64_t overruns() const { return overruns_; }
+
+ private:
+  int64_t period_ns_;
+  int64_t next_ns_;
+  uint64_t overruns_ = 0;
+};
+
 }  // namespace botlab

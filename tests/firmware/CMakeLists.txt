@@ -11,6 +11,7 @@ botlab_add_test(firmware_protocol_test
   SOURCES protocol_test.cpp firmware_link_test.cpp decoder_fuzz_test.cpp
   DEPS botlab_emulated_pico
   LABEL unit)
+botlab_add_test(firmware_pico_stream_test SOURCES pico_stream_test.cpp DEPS botlab_pico_stream LABEL unit)
 botlab_add_test(firmware_host_test
   SOURCES calibration_file_test.cpp bridge_test.cpp config_test.cpp serial_port_test.cpp
   DEPS botlab_firmware_host

@@ -12,6 +12,11 @@ botlab_library(botlab_slam_replay
   PUBLIC_DEPS botlab_slam
   PRIVATE_DEPS botlab_viz nlohmann_json::nlohmann_json)
 
-botlab_executable(mbot_slam SOURCES apps/mbot_slam_main.cpp DEPS botlab_slam botlab_slam_replay)
+# The live process's loop: a SlamNode on LCM, checkpoints, the saved map.
+botlab_library(botlab_slam_live
+  SOURCES live.cpp
+  PUBLIC_DEPS botlab_slam botlab_slam_replay)
+
+botlab_executable(mbot_slam SOURCES apps/mbot_slam_main.cpp DEPS botlab_slam botlab_slam_replay botlab_slam_live)
 botlab_executable(slam_reset SOURCES apps/slam_reset_main.cpp DEPS botlab_common)
 botlab_executable(slam_eval SOURCES apps/slam_eval_main.cpp DEPS botlab_slam botlab_viz nlohmann_json::nlohmann_json)

@@ -8,7 +8,7 @@ find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Ceres REQUIRED)  # the pose graph (slam/pose_graph.cpp)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn videoio)
 
 # LCM ships no CMake config on Debian and its pkg-config file needs glib's -dev packages.
 find_path(LCM_INCLUDE_DIR lcm/lcm-cpp.hpp REQUIRED)
@@ -27,3 +27,7 @@ target_link_libraries(botlab_urdfdom INTERFACE ${urdfdom_LIBRARIES})
 add_library(botlab_opencv INTERFACE)
 target_include_directories(botlab_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(botlab_opencv INTERFACE ${OpenCV_LIBS})
+
+# AprilTag (libapriltag-dev ships only a pkg-config file): the simulator's tag faces, mbot_vision.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET GLOBAL apriltag)

@@ -30,6 +30,7 @@ PACKAGES=(
   shellcheck
   systemd  # systemd-analyze: the install test verifies the units
   libwebsocketpp-dev libasio-dev zlib1g-dev chromium python3-websockets
+  libapriltag-dev  # mbot_vision and the simulated camera: tagCustom48h12
   # The RP2040 cross build (scripts/rp2040_build.sh); qemu-user's qemu-arm counts its cycles.
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-user
 )

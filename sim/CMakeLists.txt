@@ -6,6 +6,15 @@ botlab_library(botlab_sim_world
   PRIVATE_DEPS botlab_viz
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
 
+# The camera: objects of .world files and the pinhole renderer (AprilTag faces from libapriltag).
+botlab_library(botlab_sim_camera
+  SOURCES scene_objects.cpp camera_renderer.cpp camera_dataset.cpp
+  PUBLIC_DEPS botlab_sim_world botlab_vision_geometry botlab_opencv
+  PRIVATE_DEPS PkgConfig::APRILTAG
+  INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
+
+botlab_executable(sim_camera_dataset SOURCES apps/camera_dataset_main.cpp DEPS botlab_sim_camera)
+
 botlab_executable(sim_world_tool SOURCES apps/world_tool_main.cpp DEPS botlab_sim_world)
 
 botlab_library(botlab_sim

@@ -206,6 +206,7 @@ World parse_world_text(const std::string& text, const std::string& source_name) 
     std::istringstream in(line);
     std::string keyword;
     if (!(in >> keyword)) continue;
+    if (keyword == "cone" || keyword == "block") continue;  // camera objects: sim/scene_objects.hpp
     const std::string where = source_name + ":" + std::to_string(lineno) + ": ";
     const std::vector<double> v = parse_numbers(in, where);
     if (keyword == "wall") {
@@ -236,7 +237,7 @@ World parse_world_text(const std::string& text, const std::string& source_name) 
         segs.push_back(s);
       }
     } else {
-      throw WorldError(where + "unknown statement '" + keyword + "' (expected wall, box or polygon)");
+      throw WorldError(where + "unknown statement '" + keyword + "' (expected wall, box, polygon, cone or block)");
     }
   }
   if (segs.empty()) {

@@ -7,6 +7,7 @@
 //   wall x1 y1 x2 y2                   a wall segment, metres
 //   box cx cy width height [yaw_deg]   a rectangle's four sides (an obstacle or a room)
 //   polygon x1 y1 x2 y2 x3 y3 ...      a closed polygon (at least 3 vertices)
+//   cone ... / block ...               objects for the camera (sim/scene_objects.hpp), skipped here
 // Anything else (unknown keyword, missing or extra numbers, non-finite values, a zero-length
 // wall) is a WorldError "file:line: problem".
 #include <cstdint>

@@ -64,4 +64,19 @@
     <child link="lidar_link"/>
     <origin xyz="0 0 0.16" rpy="0 0 0"/>
   </joint>
+  <!-- The MBot's camera, at the front, 10 cm above the floor, tilted 10 degrees down (positive pitch
+       turns +x towards -z). camera_link is x forward, y left, z up; the optical frame (z forward,
+       x right, y down) follows from it. Intrinsics (1280 x 720 at 20 fps, fx = fy = 1729,
+       cx = 668, cy = 317) are vision::CameraParams' defaults, scaled to the render size. -->
+  <link name="camera_link">
+    <visual>
+      <geometry><box size="0.02 0.03 0.03"/></geometry>
+    </visual>
+  </link>
+  <joint name="camera_joint" type="fixed">
+    <parent link="base_footprint"/>
+    <child link="camera_link"/>
+    <origin xyz="0.09 0 0.1" rpy="0 0.17453293 0"/>
+  </joint>
+
 </robot>

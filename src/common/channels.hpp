@@ -36,4 +36,8 @@ inline constexpr const char* kSimTeleport = "SIM_TELEPORT";          // pose2D_t
 inline constexpr const char* kConeArray = "MBOT_CONE_ARRAY";         // mbot_cone_array_t
 inline constexpr const char* kAprilTagArray = "MBOT_APRILTAG_ARRAY";  // mbot_apriltag_array_t
 
+// Vision (botlab's own types, package botlab_msgs).
+inline constexpr const char* kCameraFrame = "CAMERA_FRAME";          // camera_frame_t, JPEG + truth
+inline constexpr const char* kVisionCones = "VISION_CONES";          // vision_cone_array_t
+
 }  // namespace botlab::channels

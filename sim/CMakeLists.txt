@@ -8,8 +8,8 @@ botlab_library(botlab_sim_world
 
 # The camera: objects of .world files and the pinhole renderer (AprilTag faces from libapriltag).
 botlab_library(botlab_sim_camera
-  SOURCES scene_objects.cpp camera_renderer.cpp camera_dataset.cpp
-  PUBLIC_DEPS botlab_sim_world botlab_vision_geometry botlab_opencv
+  SOURCES scene_objects.cpp camera_renderer.cpp camera_dataset.cpp camera_stream.cpp
+  PUBLIC_DEPS botlab_sim_world botlab_vision_geometry botlab_vision botlab_opencv
   PRIVATE_DEPS PkgConfig::APRILTAG
   INCLUDE_ROOT ${PROJECT_SOURCE_DIR})
 
@@ -28,6 +28,6 @@ botlab_executable(make_logs SOURCES apps/make_logs_main.cpp DEPS botlab_sim)
 target_compile_definitions(make_logs PRIVATE BOTLAB_DATA_DIR_DEFAULT="${BOTLAB_DATA_DIR}")
 botlab_executable(sim_log_plot SOURCES apps/log_plot_main.cpp DEPS botlab_viz)
 botlab_executable(square_figures SOURCES apps/square_figures_main.cpp DEPS botlab_sim)
-botlab_executable(mbot_sim SOURCES apps/sim_main.cpp DEPS botlab_sim botlab_firmware_link)
+botlab_executable(mbot_sim SOURCES apps/sim_main.cpp DEPS botlab_sim botlab_sim_camera botlab_firmware_link)
 botlab_executable(sim_offline SOURCES apps/offline_main.cpp DEPS botlab_sim)
 botlab_executable(sim_teleport SOURCES apps/teleport_main.cpp DEPS botlab_sim_world)

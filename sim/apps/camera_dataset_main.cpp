@@ -12,7 +12,7 @@
 #include "common/cli.hpp"
 #include "common/params.hpp"
 #include "sim/camera_dataset.hpp"
-#include "vision/camera_params.hpp"
+#include "vision/vision_pipeline.hpp"
 #include "vision/object_classes.hpp"
 
 int main(int argc, char** argv) {
@@ -25,12 +25,13 @@ int main(int argc, char** argv) {
   app.add_option("--count", count, "number of images")->check(cli::Range(1, 1000000));
   app.add_option("--seed", seed, "scene stream seed");
   app.add_option("--first", first, "index of the first scene");
-  vision::CameraParams camera_params;
+  vision::VisionParams vision_params;  // its camera section
   params::Binder binder(app);
-  binder.bind("vision", camera_params);
+  binder.bind("vision", vision_params);
   if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   try {
     if (!binder.apply()) return 0;
+    const vision::CameraParams& camera_params = vision_params.camera;
     const vision::PinholeCamera camera = vision::default_camera(camera_params);
     const sim::CameraRenderer renderer(camera);
     namespace fs = std::filesystem;

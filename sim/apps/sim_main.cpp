@@ -25,6 +25,8 @@
 #include "sim/firmware_robot.hpp"
 #include "sim/pty.hpp"
 #include "sim/rplidar_emulator.hpp"
+#include "sim/camera_stream.hpp"
+#include "vision/vision_pipeline.hpp"
 #include "sim/sim_core.hpp"
 #include "sim/sim_params.hpp"
 
@@ -48,9 +50,14 @@ int main(int argc, char** argv) {
                  "samples per second of the emulated A1 (default 2000, its standard scan)");
   app.add_option("--pty-link", link_path, "also make this path a symlink to the Pico's pty (e.g. /tmp/mbot_lcm)");
   app.add_option("--duration", duration_s, "stop after this many simulated seconds (0 = until SIGINT/SIGTERM)");
+  bool camera = false;
+  app.add_flag("--camera", camera,
+               "render the camera (vision.camera: size, fps) with the world file's cones and blocks on CAMERA_FRAME");
   sim::SimParams sim_params;
   sim::LidarParams lidar_params;
+  vision::VisionParams vision_params;  // its camera section: size, rate, JPEG quality
   params::Binder binder(app);
+  binder.bind("vision", vision_params, "vision.");
   binder.bind("sim", sim_params, "sim.");
   binder.bind("lidar", lidar_params, "lidar.");
   if (auto exit_code = app.parse(argc, argv)) return *exit_code;
@@ -86,6 +93,19 @@ int main(int argc, char** argv) {
                                                        sim_params.start_utime);
       core.set_lidar_enabled(false);
       fmt::print("mbot_sim: RPLidar A1 on {} ({})\n", lidar_pty->slave_path(), lidar_link);
+    }
+    std::unique_ptr<sim::CameraStream> camera_stream;
+    if (camera) {
+      const vision::CameraParams& camera_params = vision_params.camera;
+      sim::SceneObjects objects;
+      if (sim_params.world != "maze" && !sim_params.world.ends_with(".map")) objects = sim::load_scene_objects(sim_params.world);
+      sim::CameraStreamOptions options;
+      options.fps = camera_params.fps;
+      options.jpeg_quality = camera_params.jpeg_quality;
+      camera_stream = std::make_unique<sim::CameraStream>(sim::CameraRenderer(vision::default_camera(camera_params)),
+                                                          objects, options, static_cast<uint64_t>(sim_params.seed));
+      fmt::print("mbot_sim: camera {}x{} at {} Hz on {} ({} objects)\n", camera_params.width, camera_params.height,
+                 camera_params.fps, channels::kCameraFrame, objects.size());
     }
     std::fflush(stdout);
 
@@ -135,6 +155,8 @@ int main(int argc, char** argv) {
         rplidar->output().clear();
       }
       if (out.true_pose) bus.publish(channels::kTruePose, *out.true_pose);
+      if (camera_stream)
+        if (auto frame = camera_stream->advance(out.from, out.to, core.world())) bus.publish(channels::kCameraFrame, *frame);
     }
     const auto& d = link.decoder_stats();
     spdlog::info("mbot_sim: {:.1f} s simulated, {} steps late, {} collisions; from host: {} frames ok, {} dropped, "

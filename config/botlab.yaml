@@ -352,3 +352,30 @@ viewer:
   deadman_timeout_s: 0.5
   tile_size: 32
   max_client_buffer_kb: 8192
+
+# Vision (src/vision/vision_pipeline.hpp: mbot_vision, vision_eval; mbot_sim --camera and sim_camera_dataset
+# use the camera section). Intrinsics are the MBot camera's at its native size, scaled to width x height.
+vision:
+  camera:
+    native_width: 1280
+    native_height: 720
+    fx: 1729
+    fy: 1729
+    cx: 668
+    cy: 317
+    width: 640
+    height: 360
+    fps: 20
+    jpeg_quality: 90
+  detector:
+    model: ""
+    input_width: 320
+    input_height: 192
+    score_threshold: 0.3
+    nms_iou: 0.45
+  tags:
+    tag_size: 0.0324
+    decimate: 1
+    max_hamming: 1
+    min_margin: 20
+  detect_tags: true

@@ -14,6 +14,7 @@
 #include "sim/lidar.hpp"
 #include "sim/sim_params.hpp"
 #include "slam/slam_params.hpp"
+#include "vision/vision_pipeline.hpp"
 
 using namespace botlab;
 using botlab::params::Field;
@@ -76,3 +77,4 @@ TEST(ConfigFile, ExplorationSectionEqualsTheDefaults) {
   expect_section_equals_defaults<planning::ExplorationParams>("exploration");
 }
 TEST(ConfigFile, SlamSectionEqualsTheDefaults) { expect_section_equals_defaults<slam::SlamParams>("slam"); }
+TEST(ConfigFile, VisionSectionEqualsTheDefaults) { expect_section_equals_defaults<vision::VisionParams>("vision"); }

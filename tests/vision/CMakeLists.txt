@@ -1,3 +1,7 @@
 botlab_add_test(vision_geometry_test SOURCES geometry_test.cpp DEPS botlab_vision_geometry LABEL unit)
 botlab_add_test(vision_render_test SOURCES render_test.cpp DEPS botlab_sim_camera LABEL unit)
 botlab_add_test(vision_evaluation_test SOURCES evaluation_test.cpp DEPS botlab_vision LABEL unit)
+botlab_add_test(vision_detector_test SOURCES detector_test.cpp DEPS botlab_vision botlab_sim_camera LABEL unit)
+botlab_add_test(vision_process_test SOURCES vision_process_test.cpp DEPS botlab_sim_camera LABEL integration TIMEOUT 150)
+add_dependencies(vision_process_test mbot_vision mbot_sim)
+botlab_add_benchmark(vision_bench SOURCES detector_bench.cpp DEPS botlab_vision botlab_sim_camera)

@@ -151,6 +151,23 @@ def loss_fn(model, x, targets):
     return 5.0 * lbox + 1.0 * lobj + 1.0 * lcls, (lbox.item(), lobj.item(), lcls.item())
 
 
+def count_macs(model, width, height):
+    """Multiply-accumulates of one forward pass (convolutions only; the rest is < 1 %)."""
+    macs = [0]
+
+    def hook(m, inp, out):
+        k = m.kernel_size[0] * m.kernel_size[1] * (m.in_channels // m.groups)
+        macs[0] += out.numel() * k
+
+    hs = [m.register_forward_hook(hook) for m in model.modules() if isinstance(m, nn.Conv2d)]
+    with torch.no_grad():
+        model.eval()
+        model(torch.zeros(1, 3, height, width))
+    for h in hs:
+        h.remove()
+    return macs[0]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--train", required=True)
@@ -174,7 +191,8 @@ def main():
     imgs, targets = load_set(a.train, a.width, a.height, a.limit)
     print(f"{len(imgs)} training images, {sum(len(t) for t in targets)} objects, classes {classes}", flush=True)
     model = Detector(len(classes), a.width, a.height)
-    print(f"{sum(p.numel() for p in model.parameters())} parameters", flush=True)
+    print(f"{sum(p.numel() for p in model.parameters())} parameters, "
+          f"{count_macs(model, a.width, a.height) / 1e6:.1f} M multiply-accumulates per frame", flush=True)
     opt = torch.optim.AdamW(model.parameters(), lr=a.lr, weight_decay=1e-4)
     steps_per_epoch = math.ceil(len(imgs) / a.batch)
     total = a.epochs * steps_per_epoch

@@ -25,6 +25,11 @@ botlab_msgs::camera_frame_t encode_frame(const cv::Mat& bgr, const Intrinsics& k
 cv::Mat decode_frame(const botlab_msgs::camera_frame_t& msg) {
   if (msg.encoding != "jpeg") throw FrameError("frame encoding '" + msg.encoding + "' is not supported (jpeg)");
   if (msg.data.empty()) throw FrameError("frame has no data");
+  // libjpeg decodes a truncated stream into a partly grey image without an error: require the
+  // start- and end-of-image markers.
+  const auto& d = msg.data;
+  if (d.size() < 4 || d[0] != 0xFF || d[1] != 0xD8 || d[d.size() - 2] != 0xFF || d[d.size() - 1] != 0xD9)
+    throw FrameError("frame is not a valid JPEG (" + std::to_string(d.size()) + " bytes, no start or end of image marker)");
   cv::Mat img;
   try {
     img = cv::imdecode(msg.data, cv::IMREAD_COLOR);

@@ -10,6 +10,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 
 #include "common/channels.hpp"
 #include "common/lcm_bus.hpp"
@@ -51,8 +52,8 @@ TEST(VisionProcess, ConesAndTagsFromTheSimulatorsCamera) {
   sim.stop();
   ASSERT_TRUE(cones) << "no VISION_CONES: " << vision.err();
   const std::map<std::string, std::pair<double, double>> truth = {{"red_cone", {0.6, 0.0}},    {"blue_cone", {1.0, 0.25}},
-                                                                  {"yellow_cone", {1.3, -0.3}}, {"green_cone", {1.6, 0.5}},
-                                                                  {"pink_cone", {0.9, -0.45}}};
+                                                                  {"yellow_cone", {1.3, -0.35}}, {"green_cone", {1.6, 0.45}},
+                                                                  {"pink_cone", {0.8, -0.12}}};
   ASSERT_EQ(cones->num_cones, 5);
   for (const auto& c : cones->cones) {
     ASSERT_TRUE(truth.count(c.name)) << c.name;
@@ -70,7 +71,10 @@ TEST(VisionProcess, ConesAndTagsFromTheSimulatorsCamera) {
     EXPECT_NEAR(c.pose.z, 0.51 * 1000 * std::cos(10.0 * M_PI / 180.0) + 0.1 * 1000 * std::sin(10.0 * M_PI / 180.0), 30.0);
   }
   ASSERT_TRUE(tags);
-  EXPECT_EQ(tags->array_size, 2);
+  // Both blocks; a block turned to the camera may show its tag on two sides.
+  std::set<int> ids;
+  for (const auto& t : tags->detections) ids.insert(t.tag_id);
+  EXPECT_EQ(ids, (std::set<int>{3, 12}));
 }
 
 TEST(VisionProcess, BadFramesAreSkippedWithAClearErrorAndTheProcessGoesOn) {

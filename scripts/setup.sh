@@ -31,6 +31,8 @@ PACKAGES=(
   systemd  # systemd-analyze: the install test verifies the units
   libwebsocketpp-dev libasio-dev zlib1g-dev chromium python3-websockets
   libapriltag-dev  # mbot_vision and the simulated camera: tagCustom48h12
+  # Not installed, optional: python3-torch python3-numpy python3-opencv, only for retraining the
+  # detector with tools/train_detector.py (src/vision/README.md); the build and tests never need them.
   # The RP2040 cross build (scripts/rp2040_build.sh); qemu-user's qemu-arm counts its cycles.
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-user
 )

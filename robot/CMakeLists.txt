@@ -18,6 +18,8 @@ foreach(optional data models)  # shipped data and detector models, when the tree
     install(DIRECTORY ${PROJECT_SOURCE_DIR}/${optional}/ DESTINATION ${botlab_data_dir}/${optional})
   endif()
 endforeach()
+# The cone and block detector, where the vision unit points BOTLAB_DETECTOR_MODEL.
+install(FILES ${PROJECT_SOURCE_DIR}/src/vision/models/detector.onnx DESTINATION ${botlab_data_dir}/models)
 install(FILES botlab.default DESTINATION ${botlab_data_dir})
 install(FILES udev/70-botlab-mbot.rules DESTINATION ${BOTLAB_UDEV_RULES_DIR})
 

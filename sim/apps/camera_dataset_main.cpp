@@ -11,6 +11,7 @@
 
 #include "common/cli.hpp"
 #include "common/params.hpp"
+#include "common/run_main.hpp"
 #include "sim/camera_dataset.hpp"
 #include "vision/vision_pipeline.hpp"
 #include "vision/object_classes.hpp"
@@ -28,8 +29,7 @@ int main(int argc, char** argv) {
   vision::VisionParams vision_params;  // its camera section
   params::Binder binder(app);
   binder.bind("vision", vision_params);
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
+  return run_main(app, argc, argv, "sim_camera_dataset", [&] {
     if (!binder.apply()) return 0;
     const vision::CameraParams& camera_params = vision_params.camera;
     const vision::PinholeCamera camera = vision::default_camera(camera_params);
@@ -57,9 +57,6 @@ int main(int argc, char** argv) {
       objects += static_cast<int>(frame.objects.size());
     }
     spdlog::info("wrote {} images with {} objects to {}", count, objects, out);
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -80,13 +80,15 @@ TEST_F(Install, Succeeds) { ASSERT_EQ(install_.status, 0) << install_.output; }
 
 TEST_F(Install, ProgramsAndData) {
   for (const char* program : {"mbot_lcm_serial", "rplidar_driver", "mbot_slam", "motion_planning_server",
-                              "mbot_motion_controller", "exploration", "mbot_sim", "mbot_calibrate", "slam_eval"}) {
+                              "mbot_motion_controller", "exploration", "mbot_sim", "mbot_calibrate", "slam_eval",
+                              "mbot_vision"}) {
     EXPECT_TRUE(executable(prefix_ / "bin" / program)) << program;
   }
   EXPECT_TRUE(fs::exists(prefix_ / "share/botlab/config/botlab.yaml"));
   EXPECT_TRUE(fs::exists(prefix_ / "share/botlab/urdf/mbot_classic.urdf"));
   EXPECT_TRUE(fs::exists(prefix_ / "share/botlab/lcmtypes/lidar_t.lcm"));
   EXPECT_TRUE(fs::exists(prefix_ / "share/botlab/botlab.default"));
+  EXPECT_TRUE(fs::exists(prefix_ / "share/botlab/models/detector.onnx"));  // the vision unit's BOTLAB_DETECTOR_MODEL
   EXPECT_FALSE(fs::exists(prefix_ / "bin/rplidar_codec_test"));  // tests are not installed
 }
 

@@ -18,6 +18,7 @@
 
 #include "common/cli.hpp"
 #include "common/params.hpp"
+#include "common/run_main.hpp"
 #include "vision/evaluation.hpp"
 #include "vision/hsv_baseline.hpp"
 #include "vision/object_classes.hpp"
@@ -71,8 +72,7 @@ int main(int argc, char** argv) {
   VisionParams params;
   params::Binder binder(app);
   binder.bind("vision", params);
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
+  return run_main(app, argc, argv, "vision_eval", [&] {
     if (!binder.apply()) return 0;
     const fs::path root(dataset);
     // Class names of the set -> ours (sets made elsewhere may order them differently).
@@ -214,9 +214,6 @@ int main(int argc, char** argv) {
                   tag_pos_all.abs_m.size(), 100 * ErrorStats::median(tag_pos_all.abs_m));
     }
     std::printf("mAP50 %.4f\n", det.map50);
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

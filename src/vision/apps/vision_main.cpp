@@ -19,6 +19,7 @@
 #include "common/cli.hpp"
 #include "common/lcm_bus.hpp"
 #include "common/params.hpp"
+#include "common/run_main.hpp"
 #include "common/time.hpp"
 #include "vision/frame_codec.hpp"
 #include "vision/object_classes.hpp"
@@ -59,20 +60,19 @@ int main(int argc, char** argv) {
   vision::VisionParams params;
   params::Binder binder(app);
   binder.bind("vision", params);
-  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  try {
-    if (!binder.apply()) return 0;
-  } catch (const params::ParamError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
-  if (!device.empty() && !video.empty()) {
-    spdlog::error("give at most one of --device and --video");
-    return 2;
-  }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  try {
+  return run_main(app, argc, argv, "mbot_vision", [&] {
+    try {
+      if (!binder.apply()) return 0;
+    } catch (const params::ParamError& e) {
+      spdlog::error("{}", e.what());
+      return 2;
+    }
+    if (!device.empty() && !video.empty()) {
+      spdlog::error("give at most one of --device and --video");
+      return 2;
+    }
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
     LcmBus bus(resolve_lcm_url(url));
     vision::VisionPipeline pipeline(vision::default_camera(params.camera), params);
     if (!pipeline.has_detector()) spdlog::error("{}; running without the cone detector (AprilTags only)", pipeline.detector_error());
@@ -141,8 +141,5 @@ int main(int argc, char** argv) {
     }
     spdlog::info("mbot_vision: {} frames, {} skipped, {} cones, {} tags", frames, rejected, cones, tags);
     return 0;
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
+  });
 }

@@ -35,6 +35,7 @@ struct Host {
   PicoStream::Read read() {
     return [this](uint8_t* data, std::size_t n) -> long {
       const std::size_t k = std::min(n, pending.size());
+      if (k == 0) return 0;
       std::memcpy(data, pending.data(), k);
       pending.erase(pending.begin(), pending.begin() + static_cast<long>(k));
       return static_cast<long>(k);

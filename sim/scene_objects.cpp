@@ -9,20 +9,6 @@
 
 namespace botlab::sim {
 
-namespace {
-double number(const std::string& tok, const std::string& where) {
-  size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(tok, &used);
-  } catch (const std::exception&) {
-    throw WorldError(where + "'" + tok + "' is not a number");
-  }
-  if (used != tok.size() || !std::isfinite(v)) throw WorldError(where + "'" + tok + "' is not a finite number");
-  return v;
-}
-}  // namespace
-
 SceneObjects parse_scene_objects(const std::string& text, const std::string& source_name) {
   SceneObjects out;
   std::istringstream lines(text);
@@ -42,13 +28,14 @@ SceneObjects parse_scene_objects(const std::string& text, const std::string& sou
       const auto cls = vision::class_from_name(toks[2]);
       if (!cls || !vision::is_cone(*cls))
         throw WorldError(where + "unknown cone colour '" + toks[2] + "' (blue, green, pink, red, yellow)");
-      out.cones.push_back(Cone{number(toks[0], where), number(toks[1], where), *cls});
+      out.cones.push_back(Cone{parse_world_number(toks[0], where), parse_world_number(toks[1], where), *cls});
     } else {
       if (toks.size() != 4) throw WorldError(where + "block needs x y yaw_deg tag_id");
-      const double id = number(toks[3], where);
+      const double id = parse_world_number(toks[3], where);
       if (id < 0 || id != std::floor(id) || id > 42210) throw WorldError(where + "block tag_id must be an integer 0..42210");
       out.blocks.push_back(
-          Block{number(toks[0], where), number(toks[1], where), number(toks[2], where) * M_PI / 180.0, static_cast<int>(id)});
+          Block{parse_world_number(toks[0], where), parse_world_number(toks[1], where),
+                parse_world_number(toks[2], where) * M_PI / 180.0, static_cast<int>(id)});
     }
   }
   return out;

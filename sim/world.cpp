@@ -172,23 +172,24 @@ World load_world(const std::string& path) {
   return parse_world_text(ss.str(), path);
 }
 
+double parse_world_number(const std::string& tok, const std::string& where) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(tok, &used);
+  } catch (const std::exception&) {
+    throw WorldError(where + "'" + tok + "' is not a number");
+  }
+  if (used != tok.size()) throw WorldError(where + "'" + tok + "' is not a number");
+  if (!std::isfinite(v)) throw WorldError(where + "'" + tok + "' is not finite");
+  return v;
+}
+
 namespace {
 
 std::vector<double> parse_numbers(std::istringstream& in, const std::string& where) {
   std::vector<double> out;
-  std::string tok;
-  while (in >> tok) {
-    size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(tok, &used);
-    } catch (const std::exception&) {
-      throw WorldError(where + "'" + tok + "' is not a number");
-    }
-    if (used != tok.size()) throw WorldError(where + "'" + tok + "' is not a number");
-    if (!std::isfinite(v)) throw WorldError(where + "'" + tok + "' is not finite");
-    out.push_back(v);
-  }
+  for (std::string tok; in >> tok;) out.push_back(parse_world_number(tok, where));
   return out;
 }
 

@@ -74,6 +74,9 @@ World load_world(const std::string& path);
 /// never inside a closed box), heading uniform. nullopt if `from` itself has no such room.
 std::optional<Pose2D> random_free_pose(const World& world, double clearance, uint64_t seed, Point2 from);
 World parse_world_text(const std::string& text, const std::string& source_name = "<world>");
+/// One number of a .world line: a WorldError "<where>'tok' is not a number" (or "... is not
+/// finite") otherwise. Shared by the walls and the scene objects (sim/scene_objects.hpp).
+double parse_world_number(const std::string& tok, const std::string& where);
 /// The vector-world text of a segment world (one `wall` line per segment).
 std::string world_to_text(const World& world);
 

@@ -44,7 +44,6 @@ int run_main(std::string_view program, const std::function<int()>& body) {
 int run_main(cli::App& app, int argc, const char* const* argv, std::string_view program, const std::function<int()>& body,
              params::Binder* binder) {
   if (auto exit_code = app.parse(argc, argv)) return *exit_code;
-  log_to_stderr();
   if (binder != nullptr) {
     if (auto exit_code = apply_config(*binder, program)) return *exit_code;
   }
